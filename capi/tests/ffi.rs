@@ -1,0 +1,222 @@
+//! Builds and runs the C and Python tests of `ffi-tests/` against the
+//! librespect.a / librespect.so that cargo built for this test run, so that
+//! `cargo test --workspace` runs the Rust, C and Python tests together.
+//!
+//! - every `ffi-tests/c/test_*.c` is compiled with
+//!   `-std=c99 -Wall -Wextra -Wpedantic -Werror` against the static library,
+//!   run, then compiled and run again under `-fsanitize=address,undefined`
+//!   (the test checks that the sanitizer runtime really is linked);
+//! - one C test is linked against the shared library;
+//! - the header compiles and links as C++11;
+//! - `python3 -m unittest` runs every `ffi-tests/python/test_*.py` with
+//!   `RESPECT_LIB` pointing at the shared library.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// target/<profile>/ that holds librespect.a and librespect.so.
+fn lib_dir() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
+    assert!(
+        dir.join("librespect.a").exists() && dir.join("librespect.so").exists(),
+        "librespect.a/.so not found in {}",
+        dir.display()
+    );
+    dir
+}
+
+fn out_dir() -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("ffi-tests");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn c_tests() -> Vec<PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir(root().join("ffi-tests/c"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| {
+            let n = p.file_name().unwrap().to_string_lossy();
+            n.starts_with("test_") && n.ends_with(".c")
+        })
+        .collect();
+    v.sort();
+    assert!(!v.is_empty(), "no C tests found");
+    v
+}
+
+const CFLAGS: &[&str] = &[
+    "-std=c99",
+    "-Wall",
+    "-Wextra",
+    "-Wpedantic",
+    "-Werror",
+    "-O1",
+    "-g",
+];
+const LIBS: &[&str] = &["-lm", "-lpthread", "-ldl"];
+
+fn run(cmd: &mut Command) -> String {
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\n{text}",
+        out.status
+    );
+    text
+}
+
+fn compile(src: &Path, exe: &Path, extra: &[&str], link: &[String]) {
+    let mut cmd = Command::new("gcc");
+    cmd.args(CFLAGS)
+        .args(extra)
+        .arg("-I")
+        .arg(root().join("include"))
+        .arg("-I")
+        .arg(root().join("ffi-tests/c"))
+        .arg(src)
+        .args(link)
+        .args(LIBS)
+        .arg("-o")
+        .arg(exe);
+    run(&mut cmd);
+}
+
+fn run_c(exe: &Path) {
+    let text = run(Command::new(exe)
+        .current_dir(root())
+        .env("RESPECT_DATA", data_dir()));
+    println!("{}: {}", exe.display(), text.lines().last().unwrap_or(""));
+}
+
+fn data_dir() -> PathBuf {
+    root().join("../shared/data/wasp43b")
+}
+
+#[test]
+fn c_tests_static() {
+    let lib = lib_dir().join("librespect.a").display().to_string();
+    for src in c_tests() {
+        let exe = out_dir().join(src.file_stem().unwrap());
+        compile(&src, &exe, &[], std::slice::from_ref(&lib));
+        run_c(&exe);
+    }
+}
+
+#[test]
+fn c_tests_sanitized() {
+    let lib = lib_dir().join("librespect.a").display().to_string();
+    for src in c_tests() {
+        let name = format!("{}-asan", src.file_stem().unwrap().to_string_lossy());
+        let exe = out_dir().join(name);
+        compile(
+            &src,
+            &exe,
+            &[
+                "-fsanitize=address,undefined",
+                "-fno-sanitize-recover=all",
+                "-fno-omit-frame-pointer",
+            ],
+            std::slice::from_ref(&lib),
+        );
+        let syms = run(Command::new("nm").arg(&exe));
+        assert!(
+            syms.contains("__asan_init"),
+            "AddressSanitizer is not linked into {}",
+            exe.display()
+        );
+        assert!(
+            syms.contains("__ubsan_handle"),
+            "UBSan is not linked into {}",
+            exe.display()
+        );
+        run_c(&exe);
+    }
+}
+
+#[test]
+fn c_test_shared() {
+    let dir = lib_dir();
+    let src = root().join("ffi-tests/c/test_core.c");
+    let exe = out_dir().join("test_core-shared");
+    let link = vec![
+        format!("-L{}", dir.display()),
+        format!("-Wl,-rpath,{}", dir.display()),
+        "-lrespect".to_string(),
+    ];
+    compile(&src, &exe, &[], &link);
+    let ldd = run(Command::new("ldd").arg(&exe));
+    assert!(
+        ldd.contains("librespect.so"),
+        "not linked against the shared library:\n{ldd}"
+    );
+    run_c(&exe);
+}
+
+#[test]
+fn header_compiles_as_cpp() {
+    let src = out_dir().join("header.cpp");
+    std::fs::write(
+        &src,
+        "#include \"respect.h\"\n#include <cstdio>\nint main() { std::printf(\"%s\\n\", respect_version()); \
+         return respect_status_message(RESPECT_OK) ? 0 : 1; }\n",
+    )
+    .unwrap();
+    let exe = out_dir().join("header-cpp");
+    let mut cmd = Command::new("g++");
+    cmd.args([
+        "-std=c++11",
+        "-Wall",
+        "-Wextra",
+        "-Wpedantic",
+        "-Werror",
+        "-I",
+    ])
+    .arg(root().join("include"))
+    .arg(&src)
+    .arg(lib_dir().join("librespect.a"))
+    .args(LIBS)
+    .arg("-o")
+    .arg(&exe);
+    run(&mut cmd);
+    run(&mut Command::new(&exe));
+}
+
+#[test]
+fn python_ctypes_tests() {
+    let out = Command::new("python3")
+        .args(["-m", "unittest", "discover", "-v", "-s"])
+        .arg(root().join("ffi-tests/python"))
+        .args(["-p", "test_*.py"])
+        .env("RESPECT_LIB", lib_dir().join("librespect.so"))
+        .env("RESPECT_DATA", data_dir())
+        .current_dir(root())
+        .output()
+        .expect("python3 runs");
+    let text = String::from_utf8_lossy(&out.stderr).to_string();
+    println!("{text}");
+    assert!(out.status.success(), "Python tests failed:\n{text}");
+    let ran = text
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("Ran ")
+                .and_then(|r| r.split(' ').next()?.parse::<usize>().ok())
+        })
+        .unwrap_or(0);
+    assert!(ran > 0, "no Python test ran:\n{text}");
+}

@@ -1,0 +1,1 @@
+//! Disk integration of a longitudinally varying planet.

@@ -1,0 +1,1 @@
+//! Single-column emission: optical depth, intensity, hemispheric flux.

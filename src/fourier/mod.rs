@@ -1,0 +1,1 @@
+//! Fourier map algebra of phase curves and the ReSpect pipeline.

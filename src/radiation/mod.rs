@@ -1,0 +1,4 @@
+//! Radiation: the Planck function.
+mod planck;
+
+pub use planck::*;
