@@ -33,6 +33,14 @@ pub mod special;
 #[allow(unsafe_code)]
 pub mod ffi;
 
+#[allow(unused_imports)] // filled by later issues
+pub use atmosphere::*;
+#[allow(unused_imports)] // filled by later issues
+pub use disk::*;
+#[allow(unused_imports)] // filled by later issues
+pub use emission::*;
 pub use error::{Error, Result};
+#[allow(unused_imports)] // filled by later issues
+pub use fourier::*;
 pub use radiation::*;
 pub use special::*;

@@ -14,3 +14,10 @@ pub use respect_core::ffi::*;
 fn panic(_info: &core::panic::PanicInfo<'_>) -> ! {
     loop {}
 }
+
+/// The precompiled `core` is built for unwinding and its unwind tables name
+/// this personality routine; with `panic = "abort"` (profile `nostd`) it is
+/// never called. Only the no_std C library defines it.
+#[cfg(not(feature = "std"))]
+#[no_mangle]
+pub extern "C" fn rust_eh_personality() {}

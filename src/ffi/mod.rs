@@ -17,9 +17,21 @@ use core::ffi::c_char;
 
 use crate::Error;
 
+mod atmosphere;
+mod disk;
+mod emission;
+mod fourier;
 mod radiation;
 mod special;
 
+#[allow(unused_imports)] // filled by later issues
+pub use atmosphere::*;
+#[allow(unused_imports)] // filled by later issues
+pub use disk::*;
+#[allow(unused_imports)] // filled by later issues
+pub use emission::*;
+#[allow(unused_imports)] // filled by later issues
+pub use fourier::*;
 pub use radiation::*;
 pub use special::*;
 

@@ -19,10 +19,10 @@ const C2: f64 = PLANCK_H * SPEED_OF_LIGHT / BOLTZMANN_K;
 ///
 /// ```
 /// let b = respect::planck_wn(1000.0, 1000.0);
-/// assert!((b / 6.9e-2 - 1.0).abs() < 0.1);
+/// assert!((b / 3704.04 - 1.0).abs() < 1e-5);
 /// ```
 pub fn planck_wn(wn: f64, temp: f64) -> f64 {
-    if wn.is_nan() || temp.is_nan() || !(temp > 0.0) || wn < 0.0 {
+    if wn.is_nan() || temp.is_nan() || temp <= 0.0 || wn < 0.0 {
         return f64::NAN;
     }
     C1 * wn * wn * wn / libm::expm1(C2 * wn / temp)

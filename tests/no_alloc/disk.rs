@@ -1,0 +1,1 @@
+//! No-allocation checks for `disk/`.
