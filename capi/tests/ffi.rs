@@ -21,16 +21,33 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-/// target/<profile>/ that holds librespect.a and librespect.so.
+/// The directory that holds librespect.a and librespect.so, built for this
+/// test run. `cargo test` does not build a package's staticlib/cdylib for its
+/// integration tests, so the test builds them once (same profile, its own
+/// target directory, so it never waits on the lock of the running cargo).
 fn lib_dir() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
-    assert!(
-        dir.join("librespect.a").exists() && dir.join("librespect.so").exists(),
-        "librespect.a/.so not found in {}",
-        dir.display()
-    );
-    dir
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("capi-build");
+        let release = !cfg!(debug_assertions);
+        let mut cmd = Command::new(env!("CARGO"));
+        cmd.args(["build", "--quiet", "-p", "respect-capi", "--lib"])
+            .arg("--manifest-path")
+            .arg(root().join("Cargo.toml"))
+            .env("CARGO_TARGET_DIR", &target);
+        if release {
+            cmd.arg("--release");
+        }
+        run(&mut cmd);
+        let dir = target.join(if release { "release" } else { "debug" });
+        assert!(
+            dir.join("librespect.a").exists() && dir.join("librespect.so").exists(),
+            "librespect.a/.so not found in {}",
+            dir.display()
+        );
+        dir
+    })
+    .clone()
 }
 
 fn out_dir() -> PathBuf {
