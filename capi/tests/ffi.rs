@@ -45,6 +45,12 @@ fn lib_dir() -> PathBuf {
             "librespect.a/.so not found in {}",
             dir.display()
         );
+        // The library's SONAME is librespect.so.<major>: programs linked
+        // against it look for that name at run time.
+        let soname = dir.join(concat!("librespect.so.", env!("CARGO_PKG_VERSION_MAJOR")));
+        if !soname.exists() {
+            std::os::unix::fs::symlink("librespect.so", &soname).unwrap();
+        }
         dir
     })
     .clone()
@@ -236,4 +242,95 @@ fn python_ctypes_tests() {
         })
         .unwrap_or(0);
     assert!(ran > 0, "no Python test ran:\n{text}");
+}
+
+/// `make install` into a temporary prefix (through DESTDIR too), then a C
+/// program built with `pkg-config --cflags --libs respect` alone, and
+/// `make uninstall` removing every installed file.
+#[test]
+fn install_and_pkg_config() {
+    let tmp = out_dir().join("install");
+    let _ = std::fs::remove_dir_all(&tmp);
+    let prefix = tmp.join("prefix");
+    let build = Path::new(env!("CARGO_TARGET_TMPDIR")).join("install-build");
+    let make = |args: &[&str]| {
+        run(Command::new("make")
+            .arg("-s")
+            .arg("-C")
+            .arg(root())
+            .args(args)
+            .env("CARGO_TARGET_DIR", &build)
+            .env("CARGO", env!("CARGO")))
+    };
+    make(&["install", &format!("PREFIX={}", prefix.display())]);
+    let lib = prefix.join("lib");
+    let so = lib.join(concat!("librespect.so.", env!("CARGO_PKG_VERSION")));
+    assert!(so.exists() && lib.join("librespect.a").exists() && lib.join("librespect.so").exists());
+    let soname = run(Command::new("readelf").arg("-d").arg(&so));
+    assert!(
+        soname.contains(concat!(
+            "[librespect.so.",
+            env!("CARGO_PKG_VERSION_MAJOR"),
+            "]"
+        )),
+        "{soname}"
+    );
+
+    let pc = |args: &[&str]| {
+        run(Command::new("pkg-config")
+            .args(args)
+            .arg("respect")
+            .env("PKG_CONFIG_PATH", lib.join("pkgconfig")))
+    };
+    assert_eq!(pc(&["--modversion"]).trim(), env!("CARGO_PKG_VERSION"));
+    let flags: Vec<String> = pc(&["--cflags", "--libs"])
+        .split_whitespace()
+        .map(String::from)
+        .collect();
+    let exe = tmp.join("test_core-installed");
+    run(Command::new("gcc")
+        .args(CFLAGS)
+        .arg("-I")
+        .arg(root().join("ffi-tests/c"))
+        .arg(root().join("ffi-tests/c/test_core.c"))
+        .args(&flags)
+        .arg("-lm")
+        .arg("-o")
+        .arg(&exe));
+    let ldd = run(Command::new("ldd").arg(&exe).env("LD_LIBRARY_PATH", &lib));
+    assert!(
+        ldd.contains(&lib.join("librespect.so.0").display().to_string()),
+        "{ldd}"
+    );
+    run(Command::new(&exe).env("LD_LIBRARY_PATH", &lib));
+
+    let stage = tmp.join("stage");
+    make(&[
+        "install",
+        "PREFIX=/opt/respect",
+        &format!("DESTDIR={}", stage.display()),
+    ]);
+    let staged_pc =
+        std::fs::read_to_string(stage.join("opt/respect/lib/pkgconfig/respect.pc")).unwrap();
+    assert!(staged_pc.contains("prefix=/opt/respect"), "{staged_pc}");
+    make(&[
+        "uninstall",
+        "PREFIX=/opt/respect",
+        &format!("DESTDIR={}", stage.display()),
+    ]);
+    make(&["uninstall", &format!("PREFIX={}", prefix.display())]);
+    for dir in [
+        lib.clone(),
+        prefix.join("include"),
+        stage.join("opt/respect/lib"),
+    ] {
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| {
+                let e = e.unwrap();
+                e.file_type().unwrap().is_file().then(|| e.path())
+            })
+            .collect();
+        assert!(left.is_empty(), "uninstall left {left:?}");
+    }
 }
