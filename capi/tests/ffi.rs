@@ -220,20 +220,23 @@ fn header_compiles_as_cpp() {
     run(&mut Command::new(&exe));
 }
 
-#[test]
-fn python_ctypes_tests() {
-    let out = Command::new("python3")
+fn run_python_tests(python: &str, no_numpy: bool) {
+    let out = Command::new(python)
         .args(["-m", "unittest", "discover", "-v", "-s"])
         .arg(root().join("ffi-tests/python"))
         .args(["-p", "test_*.py"])
         .env("RESPECT_LIB", lib_dir().join("librespect.so"))
         .env("RESPECT_DATA", data_dir())
+        .env("RESPECT_NO_NUMPY", if no_numpy { "1" } else { "0" })
         .current_dir(root())
         .output()
-        .expect("python3 runs");
+        .unwrap_or_else(|e| panic!("cannot run {python}: {e}"));
     let text = String::from_utf8_lossy(&out.stderr).to_string();
-    println!("{text}");
-    assert!(out.status.success(), "Python tests failed:\n{text}");
+    println!("{python} (no_numpy = {no_numpy}):\n{text}");
+    assert!(
+        out.status.success(),
+        "Python tests failed under {python}:\n{text}"
+    );
     let ran = text
         .lines()
         .find_map(|l| {
@@ -242,6 +245,23 @@ fn python_ctypes_tests() {
         })
         .unwrap_or(0);
     assert!(ran > 0, "no Python test ran:\n{text}");
+}
+
+/// The ctypes tests with the standard library only.
+#[test]
+fn python_ctypes_tests() {
+    run_python_tests("python3", true);
+}
+
+/// The same tests under `$RESPECT_PYTHON` (a Python with numpy: the venv of
+/// `.ci/run`), exercising the numpy paths of python/respect.py.
+#[test]
+fn python_ctypes_tests_numpy() {
+    let Ok(py) = std::env::var("RESPECT_PYTHON") else {
+        eprintln!("NOTICE: RESPECT_PYTHON unset; numpy paths of the Python module not run");
+        return;
+    };
+    run_python_tests(&py, false);
 }
 
 /// `make install` into a temporary prefix (through DESTDIR too), then a C
