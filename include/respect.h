@@ -68,6 +68,25 @@ const char *respect_status_message(int32_t status);
 // The library version as a static, NUL-terminated string "MAJOR.MINOR.PATCH".
 const char *respect_version(void);
 
+// Disk weights of the node mode: `out[nphase][nslice][nnode]`, the sum over
+// the visible cells of each slice of μ ΔA ℓ_k(μ) (ℓ_k the Lagrange basis
+// through the μ `nodes`, each in (0, 1], distinct, at most 64). With the
+// intensities of slice s at the nodes, F(p) = Σ_s Σ_k w[p][s][k] I_s(μ_k).
+// Grid `nlat` × `nlon` (`nslice` must divide `nlon`), phases in [0, 1).
+//
+// # Safety
+// `nodes` must point to `nnode` doubles, `phase` to `nphase`, `out` to
+// `nphase * nslice * nnode` (NULL is reported).
+respect_status respect_disk_weights(size_t nlat, size_t nlon, size_t nslice, const double *nodes, size_t nnode, const double *phase, size_t nphase, double *out);
+
+// Node-mode disk-integrated flux `out[nphase][nwave]` from the intensities
+// `inodes[nslice][nnode][nwave]` of each slice at the μ `nodes`.
+//
+// # Safety
+// `nodes`: `nnode` doubles; `inodes`: `nslice * nnode * nwave`; `phase`:
+// `nphase`; `out`: `nphase * nwave` (NULL is reported).
+respect_status respect_disk_flux_nodes(size_t nlat, size_t nlon, size_t nslice, const double *nodes, size_t nnode, const double *inodes, size_t nwave, const double *phase, size_t nphase, double *out);
+
 // Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
 // and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.
 double respect_planck_wn(double wn, double temp);

@@ -34,7 +34,7 @@ __all__ = [
     "DomainError", "NullspaceError", "SingularError", "PanicError",
     "NotMonotonicError", "NotPSDError", "BadOptionError", "MisalignedError",
     "OverlapError", "library_path", "version", "expn", "expn_array",
-    "planck_wn", "planck_wn_2d", "HAVE_NUMPY",
+    "planck_wn", "planck_wn_2d", "disk_weights", "disk_flux_nodes", "HAVE_NUMPY",
 ]
 
 HAVE_NUMPY = _np is not None
@@ -157,6 +157,8 @@ _API = {
     "respect_expn_array": (_I32, [_I32, _PD, _SZ, _PD]),
     "respect_planck_wn": (_D, [_D, _D]),
     "respect_planck_wn_2d": (_I32, [_PD, _SZ, _PD, _SZ, _PD]),
+    "respect_disk_weights": (_I32, [_SZ, _SZ, _SZ, _PD, _SZ, _PD, _SZ, _PD]),
+    "respect_disk_flux_nodes": (_I32, [_SZ, _SZ, _SZ, _PD, _SZ, _PD, _SZ, _PD, _SZ, _PD]),
 }
 
 
@@ -246,10 +248,13 @@ def _result(buf):
     if _np is not None and isinstance(o, _np.ndarray):
         return o
     flat = list(o[: buf.n])
-    if len(buf.shape) == 1:
-        return flat
-    rows, cols = buf.shape[0], buf.n // max(buf.shape[0], 1)
-    return [flat[i * cols:(i + 1) * cols] for i in range(rows)]
+
+    def nest(vals, shape):
+        if len(shape) == 1:
+            return vals
+        step = len(vals) // shape[0] if shape[0] else 0
+        return [nest(vals[i * step:(i + 1) * step], shape[1:]) for i in range(shape[0])]
+    return nest(flat, tuple(buf.shape))
 
 
 # --- wrappers ---------------------------------------------------------------
@@ -284,3 +289,38 @@ def planck_wn_2d(wn, temp, out=None):
     ob = _out(out, (t.n, w.n))
     _check(api.planck_wn_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
     return _result(ob)
+
+
+def disk_weights(nslice, nodes, phase, nlat=32, nlon=64, out=None):
+    """Node-mode disk weights [nphase][nslice][nnode] (see respect_disk_weights)."""
+    nb, pb = _inp(nodes, "nodes"), _inp(phase, "phase")
+    ob = _out(out, (pb.n, nslice, nb.n))
+    _check(api.disk_weights(nlat, nlon, nslice, nb.ptr, nb.n, pb.ptr, pb.n, ob.ptr))
+    return _result(ob)
+
+
+def disk_flux_nodes(nslice, nodes, inodes, nwave, phase, nlat=32, nlon=64, out=None):
+    """Disk-integrated flux [nphase][nwave] from intensities at the mu nodes,
+    inodes flattened [nslice][nnode][nwave]."""
+    nb, ib, pb = _inp(nodes, "nodes"), _inp(_flat(inodes), "inodes"), _inp(phase, "phase")
+    if ib.n != nslice * nb.n * nwave:
+        raise ValueError(f"inodes: {ib.n} values, expected nslice*nnode*nwave = {nslice * nb.n * nwave}")
+    ob = _out(out, (pb.n, nwave))
+    _check(api.disk_flux_nodes(nlat, nlon, nslice, nb.ptr, nb.n, ib.ptr, nwave, pb.ptr, pb.n, ob.ptr))
+    return _result(ob)
+
+
+def _flat(x):
+    """A numpy array flattened without copy when contiguous, or a flat list."""
+    if _np is not None and isinstance(x, _np.ndarray):
+        return x.reshape(-1) if x.flags.c_contiguous else x
+    out = []
+
+    def rec(v):
+        if isinstance(v, (list, tuple)):
+            for e in v:
+                rec(e)
+        else:
+            out.append(v)
+    rec(x)
+    return out

@@ -35,7 +35,6 @@ pub mod ffi;
 
 #[allow(unused_imports)] // filled by later issues
 pub use atmosphere::*;
-#[allow(unused_imports)] // filled by later issues
 pub use disk::*;
 #[allow(unused_imports)] // filled by later issues
 pub use emission::*;

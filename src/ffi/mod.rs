@@ -26,7 +26,6 @@ mod special;
 
 #[allow(unused_imports)] // filled by later issues
 pub use atmosphere::*;
-#[allow(unused_imports)] // filled by later issues
 pub use disk::*;
 #[allow(unused_imports)] // filled by later issues
 pub use emission::*;
