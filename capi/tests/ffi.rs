@@ -354,3 +354,83 @@ fn install_and_pkg_config() {
         assert!(left.is_empty(), "uninstall left {left:?}");
     }
 }
+
+/// fortran/respect.f90 declares every entry point of the header with the
+/// same C name, and its status constants equal the header's.
+#[test]
+fn fortran_module_matches_header() {
+    let header = std::fs::read_to_string(root().join("include/respect.h")).unwrap();
+    let f90 = std::fs::read_to_string(root().join("fortran/respect.f90")).unwrap();
+    let mut missing = Vec::new();
+    for line in header.lines() {
+        if let Some(i) = line.find("respect_") {
+            let rest = &line[i..];
+            if let Some(paren) = rest.find('(') {
+                let name = &rest[..paren];
+                if !line.trim_start().starts_with("//")
+                    && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                    && !f90.contains(&format!("name=\"{name}\""))
+                {
+                    missing.push(name.to_string());
+                }
+            }
+        }
+        let t = line.trim();
+        if let Some(def) = t.strip_prefix("RESPECT_").filter(|d| d.contains(" = ")) {
+            let (name, value) = def.trim_end_matches(',').split_once(" = ").unwrap();
+            let want = format!("RESPECT_{name} = {value}");
+            assert!(f90.contains(&want), "fortran/respect.f90 lacks `{want}`");
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "entry points without a Fortran interface: {missing:?}"
+    );
+}
+
+/// The Fortran example (which checks its own results) built with
+/// `gfortran -std=f2008 -Wall -Werror` against the static and the shared library.
+#[test]
+fn fortran_example() {
+    if Command::new("gfortran").arg("--version").output().is_err() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "gfortran is missing in CI (.ci/run installs it)"
+        );
+        eprintln!("NOTICE: gfortran not found; Fortran example not built");
+        return;
+    }
+    let dir = lib_dir();
+    let out = out_dir().join("fortran");
+    std::fs::create_dir_all(&out).unwrap();
+    let srcs = [
+        root().join("fortran/respect.f90"),
+        root().join("fortran/example.f90"),
+    ];
+    for (name, link) in [
+        (
+            "example-static",
+            vec![dir.join("librespect.a").display().to_string()],
+        ),
+        (
+            "example-shared",
+            vec![
+                format!("-L{}", dir.display()),
+                format!("-Wl,-rpath,{}", dir.display()),
+                "-lrespect".into(),
+            ],
+        ),
+    ] {
+        let exe = out.join(name);
+        run(Command::new("gfortran")
+            .args(["-std=f2008", "-Wall", "-Werror", "-J"])
+            .arg(&out)
+            .args(&srcs)
+            .args(&link)
+            .args(LIBS)
+            .arg("-o")
+            .arg(&exe));
+        let text = run(&mut Command::new(&exe));
+        assert!(text.contains("all checks passed"), "{text}");
+    }
+}
