@@ -434,3 +434,56 @@ fn fortran_example() {
         assert!(text.contains("all checks passed"), "{text}");
     }
 }
+
+/// Every `c-examples/*.c` compiled with `-std=c99 -Wall -Wextra -Werror`
+/// (OpenMP for the parallel one) against the static library, and run;
+/// `resolve_wasp43b` reads the published WASP-43b disk spectra. Each example
+/// checks its own results and exits non-zero on failure.
+#[test]
+fn c_examples_build_and_run() {
+    let mut srcs: Vec<PathBuf> = std::fs::read_dir(root().join("c-examples"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "c"))
+        .collect();
+    srcs.sort();
+    let lib = lib_dir().join("librespect.a").display().to_string();
+    for src in srcs {
+        let stem = src.file_stem().unwrap().to_string_lossy().to_string();
+        for (suffix, extra) in [
+            ("", vec![]),
+            (
+                "-asan",
+                vec!["-fsanitize=address,undefined", "-fno-sanitize-recover=all"],
+            ),
+        ] {
+            let exe = out_dir().join(format!("example-{stem}{suffix}"));
+            let mut flags = vec!["-std=c99", "-O1", "-g", "-Wall", "-Wextra", "-Werror"];
+            flags.extend(extra);
+            if stem.contains("parallel") {
+                flags.push("-fopenmp");
+            }
+            let mut cmd = Command::new("gcc");
+            cmd.args(&flags)
+                .arg("-I")
+                .arg(root().join("include"))
+                .arg(&src)
+                .arg(&lib)
+                .args(LIBS)
+                .arg("-o")
+                .arg(&exe);
+            run(&mut cmd);
+            let mut cmd = Command::new(&exe);
+            if stem == "resolve_wasp43b" {
+                let csv = data_dir().join("stevenson2017_disk_spectra.csv");
+                if !csv.exists() {
+                    eprintln!("NOTICE: {} absent; resolve_wasp43b not run", csv.display());
+                    continue;
+                }
+                cmd.arg(csv);
+            }
+            let text = run(&mut cmd);
+            println!("{stem}{suffix}: {} lines of output", text.lines().count());
+        }
+    }
+}
