@@ -42,12 +42,8 @@ impl Default for DiskGrid {
 }
 
 /// Sub-observer longitude (radians) at orbital phase `phase` (fraction, 0 = transit):
-/// lon_obs = π − 2π p.
-///
-/// ```
-/// assert_eq!(respect::sub_observer_longitude(0.5), 0.0);
-/// ```
-pub fn sub_observer_longitude(phase: f64) -> f64 {
+/// lon_obs = π − 2π p (the same as the map's φ = −2π (p − 0.5)).
+pub(crate) fn observer_longitude(phase: f64) -> f64 {
     PI - 2.0 * PI * phase
 }
 

@@ -58,7 +58,7 @@ fn slice_cells(
     phase: f64,
     mut f: impl FnMut(f64, f64),
 ) {
-    let lon_obs = super::grid::sub_observer_longitude(phase);
+    let lon_obs = super::grid::observer_longitude(phase);
     let dlon = grid.dlon();
     for j in slice * per..(slice + 1) * per {
         let c = libm::cos(grid.lon(j, nslice) - lon_obs);
