@@ -1,0 +1,455 @@
+//! Monte Carlo propagation of coefficient uncertainties into the map
+//! (Cubillos et al. 2021 §2.2: 10,000 draws through the published
+//! phase-curve parameters).
+//!
+//! Method: per wavelength, `ndraw` coefficient vectors from a
+//! [`CoefficientSampler`] — a multivariate normal from a covariance
+//! ([`GaussianCoefficients`], factor Σ = L Lᵀ from the eigen-decomposition,
+//! so PSD-singular covariances work), or independent normal draws of the
+//! Stevenson et al. (2014, 2017) parameters pushed through the exact,
+//! non-linear transform ([`Stevenson2014Draws`], [`Stevenson2017Draws`]).
+//! Normal deviates: `rand_distr::StandardNormal` (Ziggurat); any
+//! `rand_core::Rng` (the C ABI seeds `rand_xoshiro::Xoshiro256PlusPlus`).
+//! Mean and standard deviation (Welford, ddof = 1) are accumulated in the
+//! outputs; percentiles (numpy's default linear interpolation) sort each
+//! longitude's draws in caller scratch ([`montecarlo_scratch_len`]).
+//!
+//! Validation of every wavelength happens before any output is written.
+//! Tested: covariance propagation vs 10,000 draws within 3 %; App. C
+//! linearised sigmas vs draws through the exact transform (tests/fourier).
+
+use super::map::{check_nullspace, map_coefficients, map_row, n_coef, MAX_COEF, MAX_ORDER};
+use super::physical::map_nonnegative;
+use super::reparam::{stevenson2014_coefficients, stevenson2017_coefficients};
+use super::uncertainty::{check_cov, cov_factor, Mat};
+use crate::error::{ensure_finite, ensure_len, Error};
+use crate::Result;
+use rand_core::Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// A source of random phase-curve coefficient vectors, one distribution per
+/// wavelength.
+pub trait CoefficientSampler {
+    /// Order N of the drawn series (coefficient length 1 + 2N).
+    fn order(&self) -> usize;
+    /// Number of wavelengths.
+    fn nwave(&self) -> usize;
+    /// Validates and prepares wavelength `iw` (< `nwave`). Called for every
+    /// wavelength before any draw, and again before drawing from it.
+    fn prepare(&mut self, iw: usize) -> Result<()>;
+    /// Draws one coefficient vector of the prepared wavelength into `coef`
+    /// (length 1 + 2N).
+    fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R, coef: &mut [f64]);
+}
+
+fn normal<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+    StandardNormal.sample(rng)
+}
+
+/// Multivariate-normal coefficients: `mean` `[nwave][1+2N]`, row-major
+/// covariances `cov` `[nwave][1+2N][1+2N]`.
+#[derive(Debug, Clone)]
+pub struct GaussianCoefficients<'a> {
+    mean: &'a [f64],
+    cov: &'a [f64],
+    order: usize,
+    nwave: usize,
+    iw: usize,
+    l: Mat,
+}
+
+impl<'a> GaussianCoefficients<'a> {
+    /// Checks lengths (order ≤ 4, `mean.len() = nwave (1+2N)`,
+    /// `cov.len() = nwave (1+2N)²`, nwave ≥ 1).
+    ///
+    /// ```
+    /// let s = respect::GaussianCoefficients::new(&[1.0, 0.1, 0.0], &[1e-4, 0.0, 0.0, 0.0, 1e-4, 0.0, 0.0, 0.0, 1e-4], 1);
+    /// assert!(s.is_ok());
+    /// ```
+    pub fn new(mean: &'a [f64], cov: &'a [f64], order: usize) -> Result<Self> {
+        if order > MAX_ORDER {
+            return Err(Error::BadLength);
+        }
+        let k = n_coef(order);
+        if mean.is_empty() || mean.len() % k != 0 {
+            return Err(Error::BadLength);
+        }
+        let nwave = mean.len() / k;
+        ensure_len(cov.len(), nwave * k * k)?;
+        Ok(GaussianCoefficients {
+            mean,
+            cov,
+            order,
+            nwave,
+            iw: usize::MAX,
+            l: Mat::zeros(),
+        })
+    }
+}
+
+impl CoefficientSampler for GaussianCoefficients<'_> {
+    fn order(&self) -> usize {
+        self.order
+    }
+    fn nwave(&self) -> usize {
+        self.nwave
+    }
+    fn prepare(&mut self, iw: usize) -> Result<()> {
+        let k = n_coef(self.order);
+        if iw >= self.nwave {
+            return Err(Error::BadLength);
+        }
+        let mean = &self.mean[iw * k..(iw + 1) * k];
+        ensure_finite(mean)?;
+        check_nullspace(mean, self.order)?;
+        let m = check_cov(&self.cov[iw * k * k..(iw + 1) * k * k], k)?;
+        for kk in (3..=self.order).step_by(2) {
+            for idx in [2 * kk - 1, 2 * kk] {
+                if m[(idx, idx)] != 0.0 {
+                    return Err(Error::Nullspace);
+                }
+            }
+        }
+        self.l = cov_factor(&m);
+        self.iw = iw;
+        Ok(())
+    }
+    fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R, coef: &mut [f64]) {
+        let k = n_coef(self.order);
+        let mut z = [0.0; MAX_COEF];
+        for v in z.iter_mut().take(k) {
+            *v = normal(rng);
+        }
+        let mean = &self.mean[self.iw * k..(self.iw + 1) * k];
+        for i in 0..k {
+            let mut s = mean[i];
+            for (j, zj) in z.iter().enumerate().take(k) {
+                s += self.l[(i, j)] * zj;
+            }
+            coef[i] = s;
+        }
+        // the nullspace harmonics have zero variance: keep them exactly 0
+        for kk in (3..=self.order).step_by(2) {
+            coef[2 * kk - 1] = 0.0;
+            coef[2 * kk] = 0.0;
+        }
+    }
+}
+
+fn check_params(params: &[f64], sigma: &[f64], np: usize) -> Result<usize> {
+    if params.is_empty() || params.len() % np != 0 {
+        return Err(Error::BadLength);
+    }
+    ensure_len(sigma.len(), params.len())?;
+    Ok(params.len() / np)
+}
+
+fn check_row(params: &[f64], sigma: &[f64]) -> Result<()> {
+    ensure_finite(params)?;
+    ensure_finite(sigma)?;
+    if sigma.iter().any(|&s| s < 0.0) {
+        return Err(Error::Domain);
+    }
+    Ok(())
+}
+
+/// Independent normal draws of the Stevenson et al. (2014) HST parameters
+/// `[F0, c1, Δt (min)]` (`params`, `sigma`: `[nwave][3]`), period in days,
+/// through the exact transform (order 1).
+#[derive(Debug, Clone)]
+pub struct Stevenson2014Draws<'a> {
+    params: &'a [f64],
+    sigma: &'a [f64],
+    period: f64,
+    nwave: usize,
+    iw: usize,
+}
+
+impl<'a> Stevenson2014Draws<'a> {
+    /// Checks lengths and the period (finite, > 0).
+    ///
+    /// ```
+    /// assert!(respect::Stevenson2014Draws::new(&[4e-4, 2e-4, 10.0], &[1e-5, 1e-5, 5.0], 0.813).is_ok());
+    /// ```
+    pub fn new(params: &'a [f64], sigma: &'a [f64], period: f64) -> Result<Self> {
+        let nwave = check_params(params, sigma, 3)?;
+        if !period.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        if period <= 0.0 {
+            return Err(Error::Domain);
+        }
+        Ok(Stevenson2014Draws {
+            params,
+            sigma,
+            period,
+            nwave,
+            iw: 0,
+        })
+    }
+}
+
+impl CoefficientSampler for Stevenson2014Draws<'_> {
+    fn order(&self) -> usize {
+        1
+    }
+    fn nwave(&self) -> usize {
+        self.nwave
+    }
+    fn prepare(&mut self, iw: usize) -> Result<()> {
+        if iw >= self.nwave {
+            return Err(Error::BadLength);
+        }
+        check_row(
+            &self.params[3 * iw..3 * iw + 3],
+            &self.sigma[3 * iw..3 * iw + 3],
+        )?;
+        self.iw = iw;
+        Ok(())
+    }
+    fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R, coef: &mut [f64]) {
+        let (p, s) = (&self.params[3 * self.iw..], &self.sigma[3 * self.iw..]);
+        let mut q = [0.0; 3];
+        for i in 0..3 {
+            q[i] = p[i] + s[i] * normal(rng);
+        }
+        coef[..3].copy_from_slice(&stevenson2014_coefficients(&q, self.period));
+    }
+}
+
+/// Independent normal draws of the Stevenson et al. (2017) Spitzer parameters
+/// `[F0, c1, c2, c3, c4]` (`params`, `sigma`: `[nwave][5]`) with period and
+/// eclipse time, through the exact transform (order 2).
+#[derive(Debug, Clone)]
+pub struct Stevenson2017Draws<'a> {
+    params: &'a [f64],
+    sigma: &'a [f64],
+    period: f64,
+    t_e: f64,
+    nwave: usize,
+    iw: usize,
+}
+
+impl<'a> Stevenson2017Draws<'a> {
+    /// Checks lengths, period (finite, > 0) and `t_e` (finite).
+    ///
+    /// ```
+    /// let p = [4e-4, 2e-4, 0.0, 3e-5, 0.0];
+    /// assert!(respect::Stevenson2017Draws::new(&p, &[1e-5; 5], 0.813, 0.0).is_ok());
+    /// ```
+    pub fn new(params: &'a [f64], sigma: &'a [f64], period: f64, t_e: f64) -> Result<Self> {
+        let nwave = check_params(params, sigma, 5)?;
+        if !period.is_finite() || !t_e.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        if period <= 0.0 {
+            return Err(Error::Domain);
+        }
+        Ok(Stevenson2017Draws {
+            params,
+            sigma,
+            period,
+            t_e,
+            nwave,
+            iw: 0,
+        })
+    }
+}
+
+impl CoefficientSampler for Stevenson2017Draws<'_> {
+    fn order(&self) -> usize {
+        2
+    }
+    fn nwave(&self) -> usize {
+        self.nwave
+    }
+    fn prepare(&mut self, iw: usize) -> Result<()> {
+        if iw >= self.nwave {
+            return Err(Error::BadLength);
+        }
+        check_row(
+            &self.params[5 * iw..5 * iw + 5],
+            &self.sigma[5 * iw..5 * iw + 5],
+        )?;
+        self.iw = iw;
+        Ok(())
+    }
+    fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R, coef: &mut [f64]) {
+        let (p, s) = (&self.params[5 * self.iw..], &self.sigma[5 * self.iw..]);
+        let mut q = [0.0; 5];
+        for i in 0..5 {
+            q[i] = p[i] + s[i] * normal(rng);
+        }
+        coef[..5].copy_from_slice(&stevenson2017_coefficients(&q, self.period, self.t_e));
+    }
+}
+
+/// Scratch length (doubles) [`montecarlo_map`] needs: `ndraw × nlon` when
+/// percentiles are requested, else 0.
+///
+/// ```
+/// assert_eq!(respect::montecarlo_scratch_len(10_000, 16, 2), 160_000);
+/// assert_eq!(respect::montecarlo_scratch_len(10_000, 16, 0), 0);
+/// ```
+pub fn montecarlo_scratch_len(ndraw: usize, nlon: usize, npercentiles: usize) -> usize {
+    if npercentiles == 0 {
+        0
+    } else {
+        ndraw.saturating_mul(nlon)
+    }
+}
+
+fn validate_all<S: CoefficientSampler>(sampler: &mut S) -> Result<()> {
+    if sampler.order() > MAX_ORDER || sampler.nwave() == 0 {
+        return Err(Error::BadLength);
+    }
+    for iw in 0..sampler.nwave() {
+        sampler.prepare(iw)?;
+    }
+    Ok(())
+}
+
+/// Monte Carlo statistics of the map J(φ) at longitudes `phi` (rad): for
+/// each wavelength, `ndraw` coefficient vectors from `sampler`; writes
+/// `mean`, `std` (ddof = 1) as `[nlon][nwave]` and, for each requested
+/// percentile q ∈ [0, 100] of `percentiles`, `pct` as `[npct][nlon][nwave]`
+/// (numpy's linear interpolation). `scratch` must hold
+/// [`montecarlo_scratch_len`] doubles.
+///
+/// Errors: `BadLength` (ndraw < 2, empty `phi`, output/scratch lengths),
+/// `NonFinite`, `Domain` (percentile outside [0, 100], σ < 0), the sampler's
+/// errors (`NotPositiveSemidefinite`, `Nullspace`). Outputs untouched on error.
+///
+/// ```
+/// use rand_xoshiro::rand_core::SeedableRng;
+/// let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
+/// let cov = [1e-2, 0.0, 0.0, 0.0, 1e-2, 0.0, 0.0, 0.0, 1e-2];
+/// let mut s = respect::GaussianCoefficients::new(&[1.0, 0.1, 0.0], &cov, 1).unwrap();
+/// let (mut mean, mut std) = ([0.0], [0.0]);
+/// respect::montecarlo_map(&mut s, &mut rng, &[0.0], 4000, &[], &mut [], &mut mean, &mut std, &mut []).unwrap();
+/// let t = core::f64::consts::PI / 4.0;
+/// assert!((std[0] / (1e-2 * (1.0 + 1.0 / (t * t))).sqrt() - 1.0).abs() < 0.05);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
+    sampler: &mut S,
+    rng: &mut R,
+    phi: &[f64],
+    ndraw: usize,
+    percentiles: &[f64],
+    scratch: &mut [f64],
+    mean: &mut [f64],
+    std: &mut [f64],
+    pct: &mut [f64],
+) -> Result<()> {
+    let nlon = phi.len();
+    if ndraw < 2 || nlon == 0 {
+        return Err(Error::BadLength);
+    }
+    ensure_finite(phi)?;
+    ensure_finite(percentiles)?;
+    if percentiles.iter().any(|&q| !(0.0..=100.0).contains(&q)) {
+        return Err(Error::Domain);
+    }
+    validate_all(sampler)?;
+    let nwave = sampler.nwave();
+    let order = sampler.order();
+    let k = n_coef(order);
+    let nout = nlon.checked_mul(nwave).ok_or(Error::BadLength)?;
+    ensure_len(mean.len(), nout)?;
+    ensure_len(std.len(), nout)?;
+    ensure_len(
+        pct.len(),
+        nout.checked_mul(percentiles.len())
+            .ok_or(Error::BadLength)?,
+    )?;
+    let npct = percentiles.len();
+    let need = montecarlo_scratch_len(ndraw, nlon, npct);
+    if need == usize::MAX || scratch.len() < need {
+        return Err(Error::BadLength);
+    }
+    let mut coef = [0.0; MAX_COEF];
+    let mut g = [0.0; MAX_COEF];
+    for iw in 0..nwave {
+        sampler.prepare(iw)?;
+        for o in 0..nlon {
+            mean[o * nwave + iw] = 0.0;
+            std[o * nwave + iw] = 0.0;
+        }
+        for d in 0..ndraw {
+            sampler.draw(rng, &mut coef[..k]);
+            let inv = 1.0 / (d + 1) as f64;
+            for (o, &p) in phi.iter().enumerate() {
+                map_row(p, order, &mut g);
+                let v: f64 = g[..k].iter().zip(&coef[..k]).map(|(a, b)| a * b).sum();
+                let idx = o * nwave + iw;
+                let delta = v - mean[idx];
+                mean[idx] += delta * inv;
+                std[idx] += delta * (v - mean[idx]);
+                if npct > 0 {
+                    scratch[o * ndraw + d] = v;
+                }
+            }
+        }
+        for o in 0..nlon {
+            let idx = o * nwave + iw;
+            std[idx] = libm::sqrt(std[idx] / (ndraw - 1) as f64);
+            if npct > 0 {
+                let col = &mut scratch[o * ndraw..(o + 1) * ndraw];
+                col.sort_unstable_by(f64::total_cmp);
+                for (iq, &q) in percentiles.iter().enumerate() {
+                    let h = (ndraw - 1) as f64 * q / 100.0;
+                    let lo = (libm::floor(h) as usize).min(ndraw - 1);
+                    let hi = (lo + 1).min(ndraw - 1);
+                    pct[iq * nout + idx] = col[lo] + (h - lo as f64) * (col[hi] - col[lo]);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Fraction of `ndraw` Monte Carlo maps that are non-negative at every
+/// longitude (exact minimum, not a grid), per wavelength: `out[iw]`.
+///
+/// Errors: `BadLength` (ndraw 0, `out.len() != nwave`), the sampler's errors.
+/// `out` untouched on error.
+///
+/// ```
+/// use rand_xoshiro::rand_core::SeedableRng;
+/// let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
+/// let mut s = respect::GaussianCoefficients::new(&[1.0, 0.0, 0.0], &[0.0; 9], 1).unwrap();
+/// let mut f = [0.0];
+/// respect::nonnegative_fraction(&mut s, &mut rng, 100, &mut f).unwrap();
+/// assert_eq!(f[0], 1.0);
+/// ```
+pub fn nonnegative_fraction<S: CoefficientSampler, R: Rng + ?Sized>(
+    sampler: &mut S,
+    rng: &mut R,
+    ndraw: usize,
+    out: &mut [f64],
+) -> Result<()> {
+    if ndraw == 0 {
+        return Err(Error::BadLength);
+    }
+    validate_all(sampler)?;
+    ensure_len(out.len(), sampler.nwave())?;
+    let order = sampler.order();
+    let k = n_coef(order);
+    let mut coef = [0.0; MAX_COEF];
+    let mut m = [0.0; MAX_COEF];
+    for (iw, o) in out.iter_mut().enumerate() {
+        sampler.prepare(iw)?;
+        let mut good = 0usize;
+        for _ in 0..ndraw {
+            sampler.draw(rng, &mut coef[..k]);
+            if map_coefficients(&coef[..k], order, &mut m[..k]).is_ok()
+                && map_nonnegative(&m[..k], order)
+            {
+                good += 1;
+            }
+        }
+        *o = good as f64 / ndraw as f64;
+    }
+    Ok(())
+}

@@ -1,0 +1,185 @@
+//! Physical maps: the exact minimum over longitude of a longitudinal map, and
+//! whether the map goes negative (the most common complaint about
+//! phase-curve maps; Cubillos et al. 2021 §2.2 did not enforce positivity).
+//!
+//! Method: J(φ) = a0 + Σ a_k cos kφ + b_k sin kφ has its minimum at a root of
+//! J′. On each of 16 base intervals, a certified subdivision: an interval with
+//! |J′| > M2·h/2 at both ends holds no root of J′ (M2 = Σ k² √(a_k² + b_k²)
+//! bounds |J″|); one with |J″| > M3·h/2 at both ends has J′ monotone, hence
+//! at most one root, found (if J′ goes from − to +) by safeguarded Newton on
+//! J′ to 1e-13 rad; other intervals are split, down to 1e-9 rad, where the
+//! endpoints bound J to O(M3 h³). No grid search; no allocation.
+//!
+//! Special cases: odd k ≥ 3 must be 0 (`Nullspace`); order ≤ 4. Tested:
+//! the minimum agrees with a refined dense grid search to 1e-12
+//! (tests/fourier/physical.rs).
+
+use super::map::{map_coefficients, n_coef, MAX_COEF, MAX_ORDER};
+use crate::error::Error;
+use crate::Result;
+use core::f64::consts::PI;
+
+/// Map coefficients `[a0, a1, b1, …]` and their derivatives' evaluation.
+pub(crate) struct Trig {
+    m: [f64; MAX_COEF],
+    order: usize,
+}
+
+impl Trig {
+    pub(crate) fn new(mapcoef: &[f64], order: usize) -> Self {
+        let mut m = [0.0; MAX_COEF];
+        m[..n_coef(order)].copy_from_slice(mapcoef);
+        Trig { m, order }
+    }
+    /// (J, J′, J″) at φ.
+    fn eval(&self, phi: f64) -> (f64, f64, f64) {
+        let (s1, c1) = libm::sincos(phi);
+        let (mut s, mut c) = (0.0, 1.0);
+        let (mut j0, mut j1, mut j2) = (self.m[0], 0.0, 0.0);
+        for k in 1..=self.order {
+            let (sk, ck) = (s * c1 + c * s1, c * c1 - s * s1);
+            let (a, b) = (self.m[2 * k - 1], self.m[2 * k]);
+            let kf = k as f64;
+            j0 += a * ck + b * sk;
+            j1 += kf * (b * ck - a * sk);
+            j2 -= kf * kf * (a * ck + b * sk);
+            s = sk;
+            c = ck;
+        }
+        (j0, j1, j2)
+    }
+    fn bounds(&self) -> (f64, f64, f64) {
+        let (mut m1, mut m2, mut m3) = (0.0, 0.0, 0.0);
+        for k in 1..=self.order {
+            let r = libm::hypot(self.m[2 * k - 1], self.m[2 * k]);
+            let kf = k as f64;
+            m1 += r;
+            m2 += kf * kf * r;
+            m3 += kf * kf * kf * r;
+        }
+        (m1, m2, m3)
+    }
+
+    /// Certified global minimum (φ in [0, 2π), J_min).
+    pub(crate) fn minimum(&self) -> (f64, f64) {
+        let (m1, m2, m3) = self.bounds();
+        if m1 == 0.0 {
+            return (0.0, self.m[0]);
+        }
+        const NBASE: usize = 16;
+        const HMIN: f64 = 1e-9;
+        let mut best = (0.0, f64::INFINITY);
+        let mut consider = |phi: f64, v: f64| {
+            if v < best.1 {
+                best = (phi, v);
+            }
+        };
+        for ib in 0..NBASE {
+            let lo = 2.0 * PI * ib as f64 / NBASE as f64;
+            let hi = 2.0 * PI * (ib + 1) as f64 / NBASE as f64;
+            let mut stack = [(0.0f64, 0.0f64); 64];
+            let mut top = 1;
+            stack[0] = (lo, hi);
+            while top > 0 {
+                top -= 1;
+                let (x0, x1) = stack[top];
+                let h = x1 - x0;
+                let e0 = self.eval(x0);
+                let e1 = self.eval(x1);
+                consider(x0, e0.0);
+                consider(x1, e1.0);
+                if e0.1.abs() > 0.5 * m2 * h && e1.1.abs() > 0.5 * m2 * h {
+                    continue; // no critical point inside
+                }
+                let monotone = e0.2.abs() > 0.5 * m3 * h && e1.2.abs() > 0.5 * m3 * h;
+                if monotone || h < HMIN || top + 2 > stack.len() {
+                    if e0.1 < 0.0 && e1.1 > 0.0 {
+                        let t = self.newton(x0, x1);
+                        consider(t, self.eval(t).0);
+                    }
+                    continue;
+                }
+                let mid = 0.5 * (x0 + x1);
+                stack[top] = (mid, x1);
+                stack[top + 1] = (x0, mid);
+                top += 2;
+            }
+        }
+        best
+    }
+
+    /// Root of J′ in [lo, hi] with J′(lo) < 0 < J′(hi): Newton safeguarded by bisection.
+    fn newton(&self, mut lo: f64, mut hi: f64) -> f64 {
+        let mut x = 0.5 * (lo + hi);
+        for _ in 0..100 {
+            let (_, d1, d2) = self.eval(x);
+            if d1 < 0.0 {
+                lo = x;
+            } else {
+                hi = x;
+            }
+            let newt = x - d1 / d2;
+            let next = if d2 > 0.0 && newt > lo && newt < hi {
+                newt
+            } else {
+                0.5 * (lo + hi)
+            };
+            if (next - x).abs() < 1e-13 || hi - lo < 1e-13 {
+                return next;
+            }
+            x = next;
+        }
+        x
+    }
+}
+
+fn prepare(coef: &[f64], order: usize) -> Result<Trig> {
+    if order > MAX_ORDER {
+        return Err(Error::BadLength);
+    }
+    let mut m = [0.0; MAX_COEF];
+    map_coefficients(coef, order, &mut m[..n_coef(order)])?;
+    Ok(Trig::new(&m[..n_coef(order)], order))
+}
+
+/// Exact minimum over longitude of the map J(φ) of the phase-curve
+/// coefficients `coef` (`[F0, C1, D1, …]`, order ≤ 4): returns
+/// `(φ_min in [0, 2π), J(φ_min))`.
+///
+/// Errors: `BadLength`, `NonFinite`, `Nullspace`.
+///
+/// ```
+/// // J = 1 + 3·0.1 cos 2φ has its minimum 0.7 at φ = π/2
+/// let (phi, jmin) = respect::map_minimum(&[1.0, 0.0, 0.0, 0.1, 0.0], 2).unwrap();
+/// assert!((jmin - 0.7).abs() < 1e-15);
+/// assert!((phi - core::f64::consts::FRAC_PI_2).abs() < 1e-7);
+/// ```
+pub fn map_minimum(coef: &[f64], order: usize) -> Result<(f64, f64)> {
+    Ok(prepare(coef, order)?.minimum())
+}
+
+/// `true` if the map of `coef` goes below zero somewhere (exact minimum < 0).
+///
+/// Errors: as [`map_minimum`].
+///
+/// ```
+/// assert!(respect::map_is_negative(&[0.1, 0.5, 0.0], 1).unwrap());
+/// assert!(!respect::map_is_negative(&[1.0, 0.5, 0.0], 1).unwrap());
+/// ```
+pub fn map_is_negative(coef: &[f64], order: usize) -> Result<bool> {
+    Ok(map_minimum(coef, order)?.1 < 0.0)
+}
+
+/// Non-negativity of a map from its map coefficients, with quick accept
+/// (a0 ≥ Σ r_k) before the exact minimum.
+pub(crate) fn map_nonnegative(mapcoef: &[f64], order: usize) -> bool {
+    let t = Trig::new(mapcoef, order);
+    let (m1, _, _) = t.bounds();
+    if t.m[0] - m1 >= 0.0 {
+        return true;
+    }
+    if t.m[0] + m1 < 0.0 {
+        return false;
+    }
+    t.minimum().1 >= 0.0
+}
