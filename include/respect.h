@@ -27,6 +27,12 @@
 // Patch version of the library.
 #define RESPECT_VERSION_PATCH 0
 
+// Order selection criterion: Bayesian information criterion.
+#define RESPECT_CRITERION_BIC 0
+
+// Order selection criterion: Akaike information criterion.
+#define RESPECT_CRITERION_AIC 1
+
 // Status of a fallible entry point. Values are explicit and never reused.
 typedef enum {
   // Success: the outputs were written.
@@ -67,6 +73,109 @@ const char *respect_status_message(int32_t status);
 
 // The library version as a static, NUL-terminated string "MAJOR.MINOR.PATCH".
 const char *respect_version(void);
+
+// Phase curve F(ξ) = F0 + Σ C_k cos kξ + D_k sin kξ at `n` phase angles `xi`
+// (rad from eclipse, ξ = 2π(p − 0.5)) into `out`.
+//
+// # Safety
+// `coef` holds 1 + 2·`order` doubles; `xi`, `out` hold `n` doubles.
+respect_status respect_phase_curve(const double *coef, size_t order, const double *xi, size_t n, double *out);
+
+// Longitudinal map J(φ) = F0 + Σ (C_k cos kφ − D_k sin kφ)/T_k at `n`
+// longitudes `phi` (rad, 0 sub-stellar, eastward positive) into `out`.
+// `RESPECT_ERR_NULLSPACE` if an odd harmonic k ≥ 3 is non-zero.
+//
+// # Safety
+// `coef` holds 1 + 2·`order` doubles; `phi`, `out` hold `n` doubles.
+respect_status respect_longitude_map(const double *coef, size_t order, const double *phi, size_t n, double *out);
+
+// Map standard deviation σ_J(φ) = √(gᵀΣg) from the full covariance `cov`
+// ((1 + 2N)², order ≤ 4) at `n` longitudes. `RESPECT_ERR_NOT_PSD` if `cov`
+// is not symmetric positive semi-definite.
+//
+// # Safety
+// `cov` holds (1 + 2·`order`)² doubles; `phi`, `out` hold `n` doubles.
+respect_status respect_map_sigma(const double *cov, size_t order, const double *phi, size_t n, double *out);
+
+// Map standard deviation from independent coefficient sigmas `sigma`
+// (1 + 2N), σ_J = √(Σ g_i² σ_i²).
+//
+// # Safety
+// `sigma` holds 1 + 2·`order` doubles; `phi`, `out` hold `n` doubles.
+respect_status respect_map_sigma_diag(const double *sigma, size_t order, const double *phi, size_t n, double *out);
+
+// Difference metric of App. B at `n` longitudes: δ = J(φ) − F(−φ), σ_δ, σ_Δ.
+//
+// # Safety
+// `coef` 1 + 2N doubles, `cov` (1 + 2N)², `phi` and the three outputs `n` each.
+respect_status respect_map_difference(const double *coef, const double *cov, size_t order, const double *phi, size_t n, double *delta, double *sigma_delta, double *sigma_big_delta);
+
+// Weighted least-squares Fourier fit of order N ≤ 4 to `n` points
+// (`xi` rad from eclipse, `y`, `sigma` > 0): `coef` (1 + 2N), `cov`
+// ((1 + 2N)², row-major; may be NULL) and `chi2` (one double; may be NULL).
+// `RESPECT_ERR_BAD_LENGTH` for n < 1 + 2N or N > 4, `RESPECT_ERR_SINGULAR`
+// for degenerate phases, `RESPECT_ERR_DOMAIN` for σ ≤ 0.
+//
+// # Safety
+// `xi`, `y`, `sigma` hold `n` doubles; outputs as described.
+respect_status respect_fourier_fit(const double *xi, const double *y, const double *sigma, size_t n, size_t order, double *coef, double *cov, double *chi2);
+
+// Fits orders 1..=`max_order` (≤ 4) and writes the order with the lowest
+// criterion (`RESPECT_CRITERION_BIC` or `_AIC`) to `best_order`, and its
+// BIC and AIC to `bic`, `aic` (each may be NULL).
+//
+// # Safety
+// `xi`, `y`, `sigma` hold `n` doubles; `best_order` one size_t.
+respect_status respect_select_order(const double *xi, const double *y, const double *sigma, size_t n, size_t max_order, int32_t criterion, size_t *best_order, double *bic, double *aic);
+
+// Stevenson et al. (2014) `[F0, c1, Δt (min)]` ± `sigma`, period (days) →
+// `coef` (3) and linearised `cov` (9).
+//
+// # Safety
+// `params`, `sigma`, `coef` hold 3 doubles, `cov` 9.
+respect_status respect_stevenson2014_to_fourier(const double *params, const double *sigma, double period, double *coef, double *cov);
+
+// Stevenson et al. (2017) `[F0, c1, c2, c3, c4]` ± `sigma`, period, eclipse
+// time `t_e` → `coef` (5) and linearised `cov` (25).
+//
+// # Safety
+// `params`, `sigma`, `coef` hold 5 doubles, `cov` 25.
+respect_status respect_stevenson2017_to_fourier(const double *params, const double *sigma, double period, double t_e, double *coef, double *cov);
+
+// The ReSpect pipeline: `flux`, `flux_err` `[nphase][nwave]` at orbital phases
+// `phase` → `resolved`, `resolved_err` `[nout][nwave]` at the sub-observer
+// longitudes φ = −2π(p − 0.5) of `out_phase`, by a weighted fit of order
+// `order` ≤ 2 per wavelength. Outputs untouched on any error.
+//
+// # Safety
+// Each pointer holds the number of doubles its shape says.
+respect_status respect_resolve_spectra(const double *phase, size_t nphase, const double *flux, const double *flux_err, size_t nwave, size_t order, const double *out_phase, size_t nout, double *resolved, double *resolved_err);
+
+// Exact minimum over longitude of the map of `coef` (order ≤ 4): writes the
+// longitude (rad, [0, 2π)) to `phi_min` and the value to `j_min`.
+//
+// # Safety
+// `coef` holds 1 + 2·`order` doubles; `phi_min`, `j_min` one double each.
+respect_status respect_map_minimum(const double *coef, size_t order, double *phi_min, double *j_min);
+
+// Monte Carlo of the map: per wavelength, `ndraw` multivariate-normal draws
+// of the coefficients (`coef` `[nwave][1+2N]`, `cov` `[nwave][1+2N][1+2N]`),
+// with Xoshiro256++ seeded by `seed`; writes `mean`, `stddev` (ddof = 1) `[nlon][nwave]`
+// and, for the `npct` percentiles (0–100, may be NULL when `npct` = 0),
+// `pct` `[npct][nlon][nwave]`. `scratch` holds `nscratch` ≥ ndraw·nlon
+// doubles when `npct` > 0 (else may be NULL).
+//
+// # Safety
+// Each pointer holds the number of doubles its shape says.
+respect_status respect_montecarlo_map(const double *coef, const double *cov, size_t nwave, size_t order, const double *phi, size_t nlon, size_t ndraw, uint64_t seed, const double *percentiles, size_t npct, double *scratch, size_t nscratch, double *mean, double *stddev, double *pct);
+
+// Fraction of `ndraw` multivariate-normal draws (as [`respect_montecarlo_map`])
+// whose map is non-negative at every longitude (exact minimum), per
+// wavelength, into `out` (`nwave`).
+//
+// # Safety
+// Each pointer holds the number of doubles its shape says.
+respect_status respect_nonnegative_fraction(const double *coef, const double *cov, size_t nwave, size_t order, size_t ndraw, uint64_t seed, double *out);
 
 // Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
 // and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.

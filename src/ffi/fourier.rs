@@ -338,7 +338,7 @@ pub unsafe extern "C" fn respect_map_minimum(
 
 /// Monte Carlo of the map: per wavelength, `ndraw` multivariate-normal draws
 /// of the coefficients (`coef` `[nwave][1+2N]`, `cov` `[nwave][1+2N][1+2N]`),
-/// with Xoshiro256++ seeded by `seed`; writes `mean`, `std` `[nlon][nwave]`
+/// with Xoshiro256++ seeded by `seed`; writes `mean`, `stddev` (ddof = 1) `[nlon][nwave]`
 /// and, for the `npct` percentiles (0–100, may be NULL when `npct` = 0),
 /// `pct` `[npct][nlon][nwave]`. `scratch` holds `nscratch` ≥ ndraw·nlon
 /// doubles when `npct` > 0 (else may be NULL).
@@ -360,7 +360,7 @@ pub unsafe extern "C" fn respect_montecarlo_map(
     scratch: *mut f64,
     nscratch: usize,
     mean: *mut f64,
-    std: *mut f64,
+    stddev: *mut f64,
     pct: *mut f64,
 ) -> respect_status {
     use rand_xoshiro::rand_core::SeedableRng;
@@ -376,7 +376,7 @@ pub unsafe extern "C" fn respect_montecarlo_map(
         };
         let nout = checked_len(nlon, nwave)?;
         let m = unsafe { output(mean, nout, &[c, v, x, q]) }?;
-        let s = unsafe { output(std, nout, &[c, v, x, q, m]) }?;
+        let s = unsafe { output(stddev, nout, &[c, v, x, q, m]) }?;
         let pc: &mut [f64] = if npct == 0 {
             &mut []
         } else {
