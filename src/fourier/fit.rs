@@ -55,7 +55,7 @@ impl FourierFit {
     }
 }
 
-type Sq = [[f64; MAX_COEF]; MAX_COEF];
+pub(crate) type Sq = [[f64; MAX_COEF]; MAX_COEF];
 
 /// In-place Cholesky of the leading k × k block; `Singular` on a relative pivot < 1e-12.
 pub(crate) fn cholesky(a: &mut Sq, k: usize) -> Result<()> {
@@ -117,10 +117,10 @@ pub(crate) fn check_fit_inputs(xi: &[f64], y: &[f64], sigma: &[f64], order: usiz
     Ok(())
 }
 
-/// Normal matrix AᵀWA (leading k × k block, identity elsewhere) of rows built by `row`.
+/// Normal matrix AᵀWA (leading k × k block, zero elsewhere) of the design rows `rows(i)`.
 pub(crate) fn normal_matrix(
     n: usize,
-    xi: impl Fn(usize) -> f64,
+    rows: impl Fn(usize, &mut [f64; MAX_COEF]),
     sigma: impl Fn(usize) -> f64,
     order: usize,
 ) -> Sq {
@@ -128,7 +128,7 @@ pub(crate) fn normal_matrix(
     let mut a = [[0.0; MAX_COEF]; MAX_COEF];
     let mut g = [0.0; MAX_COEF];
     for i in 0..n {
-        phase_row(xi(i), order, &mut g);
+        rows(i, &mut g);
         let w = 1.0 / (sigma(i) * sigma(i));
         for r in 0..k {
             let gw = g[r] * w;
@@ -148,44 +148,41 @@ pub(crate) fn normal_matrix(
 /// The fit core: `y(i)`, `sigma(i)` accessors so the pipeline can fit strided columns.
 pub(crate) fn fit_core(
     n: usize,
-    xi: impl Fn(usize) -> f64 + Copy,
+    rows: impl Fn(usize, &mut [f64; MAX_COEF]) + Copy,
     y: impl Fn(usize) -> f64 + Copy,
     sigma: impl Fn(usize) -> f64 + Copy,
     order: usize,
     with_cov: bool,
-) -> Result<FourierFit> {
+) -> Result<(FourierFit, Sq)> {
     let k = n_coef(order);
-    let mut l = normal_matrix(n, xi, sigma, order);
+    let mut l = normal_matrix(n, rows, sigma, order);
     cholesky(&mut l, k)?;
     let mut g = [0.0; MAX_COEF];
-    let rhs = |c: &[f64; MAX_COEF], g: &mut [f64; MAX_COEF]| -> [f64; MAX_COEF] {
+    let rhs = |c: &[f64; MAX_COEF], g: &mut [f64; MAX_COEF]| -> ([f64; MAX_COEF], f64) {
         let mut b = [0.0; MAX_COEF];
+        let mut chi2 = 0.0;
         for i in 0..n {
-            phase_row(xi(i), order, g);
+            rows(i, g);
             let model: f64 = (0..k).map(|m| g[m] * c[m]).sum();
-            let w = 1.0 / (sigma(i) * sigma(i));
-            let r = (y(i) - model) * w;
+            let inv = 1.0 / sigma(i);
+            let z = (y(i) - model) * inv;
+            chi2 += z * z;
+            let r = z * inv;
             for m in 0..k {
                 b[m] += g[m] * r;
             }
         }
-        b
+        (b, chi2)
     };
     let zero = [0.0; MAX_COEF];
-    let mut c = rhs(&zero, &mut g);
+    let (mut c, _) = rhs(&zero, &mut g);
     chol_solve(&l, k, &mut c);
-    // one step of iterative refinement on the residual
-    let mut dc = rhs(&c, &mut g);
+    // one step of iterative refinement on the residual; χ² from the same
+    // pass (the refinement changes the residuals only at rounding level)
+    let (mut dc, chi2) = rhs(&c, &mut g);
     chol_solve(&l, k, &mut dc);
     for m in 0..k {
         c[m] += dc[m];
-    }
-    let mut chi2 = 0.0;
-    for i in 0..n {
-        phase_row(xi(i), order, &mut g);
-        let model: f64 = (0..k).map(|m| g[m] * c[m]).sum();
-        let r = (y(i) - model) / sigma(i);
-        chi2 += r * r;
     }
     let mut cov = [0.0; MAX_COEF * MAX_COEF];
     if with_cov {
@@ -205,13 +202,7 @@ pub(crate) fn fit_core(
             }
         }
     }
-    Ok(FourierFit {
-        order,
-        n,
-        coef: c,
-        cov,
-        chi2,
-    })
+    Ok((FourierFit { order, n, coef: c, cov, chi2 }, l))
 }
 
 /// Weighted least-squares fit of `y ± sigma` at phase angles `xi` (rad from
@@ -228,7 +219,7 @@ pub(crate) fn fit_core(
 /// ```
 pub fn fourier_fit(xi: &[f64], y: &[f64], sigma: &[f64], order: usize) -> Result<FourierFit> {
     check_fit_inputs(xi, y, sigma, order)?;
-    fit_core(xi.len(), |i| xi[i], |i| y[i], |i| sigma[i], order, true)
+    fit_core(xi.len(), |i, g| phase_row(xi[i], order, g), |i| y[i], |i| sigma[i], order, true).map(|f| f.0)
 }
 
 /// Information criterion used by [`select_order`].
@@ -268,7 +259,7 @@ pub fn select_order(
         if xi.len() < n_coef(order) {
             break;
         }
-        let f = fit_core(xi.len(), |i| xi[i], |i| y[i], |i| sigma[i], order, true)?;
+        let f = fit_core(xi.len(), |i, g| phase_row(xi[i], order, g), |i| y[i], |i| sigma[i], order, true)?.0;
         let score = |f: &FourierFit| match criterion {
             Criterion::Bic => f.bic(),
             Criterion::Aic => f.aic(),

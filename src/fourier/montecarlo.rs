@@ -284,6 +284,9 @@ impl CoefficientSampler for Stevenson2017Draws<'_> {
     }
 }
 
+/// Longitudes whose map rows are cached on the stack.
+const LON_CACHE: usize = 64;
+
 /// Scratch length (doubles) [`montecarlo_map`] needs: `ndraw × nlon` when
 /// percentiles are requested, else 0.
 ///
@@ -370,6 +373,14 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
     }
     let mut coef = [0.0; MAX_COEF];
     let mut g = [0.0; MAX_COEF];
+    // map rows cached on the stack for up to LON_CACHE longitudes
+    let mut cache = [[0.0; MAX_COEF]; LON_CACHE];
+    let cached = nlon <= LON_CACHE;
+    if cached {
+        for (r, &p) in cache.iter_mut().zip(phi) {
+            map_row(p, order, r);
+        }
+    }
     for iw in 0..nwave {
         sampler.prepare(iw)?;
         for o in 0..nlon {
@@ -380,7 +391,11 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
             sampler.draw(rng, &mut coef[..k]);
             let inv = 1.0 / (d + 1) as f64;
             for (o, &p) in phi.iter().enumerate() {
-                map_row(p, order, &mut g);
+                if cached {
+                    g = cache[o];
+                } else {
+                    map_row(p, order, &mut g);
+                }
                 let v: f64 = g[..k].iter().zip(&coef[..k]).map(|(a, b)| a * b).sum();
                 let idx = o * nwave + iw;
                 let delta = v - mean[idx];
@@ -396,12 +411,19 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
             std[idx] = libm::sqrt(std[idx] / (ndraw - 1) as f64);
             if npct > 0 {
                 let col = &mut scratch[o * ndraw..(o + 1) * ndraw];
-                col.sort_unstable_by(f64::total_cmp);
                 for (iq, &q) in percentiles.iter().enumerate() {
                     let h = (ndraw - 1) as f64 * q / 100.0;
                     let lo = (libm::floor(h) as usize).min(ndraw - 1);
-                    let hi = (lo + 1).min(ndraw - 1);
-                    pct[iq * nout + idx] = col[lo] + (h - lo as f64) * (col[hi] - col[lo]);
+                    // O(n) selection: col[lo] is the lo-th order statistic and
+                    // everything after it is ≥; the next one is their minimum
+                    let (_, &mut vlo, rest) = col.select_nth_unstable_by(lo, f64::total_cmp);
+                    let frac = h - lo as f64;
+                    let vhi = if frac > 0.0 && !rest.is_empty() {
+                        rest.iter().copied().fold(f64::INFINITY, f64::min)
+                    } else {
+                        vlo
+                    };
+                    pct[iq * nout + idx] = vlo + frac * (vhi - vlo);
                 }
             }
         }

@@ -16,7 +16,7 @@
 //! of Cubillos et al. (2021) within 1 published σ at all 272 points.
 
 use super::fit::{cholesky, fit_core, normal_matrix};
-use super::map::{map_row, n_coef, phase_angle, sub_observer_longitude, MAX_COEF, MAX_ORDER};
+use super::map::{map_row, n_coef, phase_angle, phase_row, sub_observer_longitude, MAX_COEF, MAX_ORDER};
 use crate::error::{ensure_finite, ensure_len, Error};
 use crate::Result;
 
@@ -75,35 +75,62 @@ pub fn resolve_spectra(
         return Err(Error::Domain);
     }
     let k = n_coef(order);
-    let xi = |i: usize| phase_angle(phase[i]);
+    // design rows and map rows, cached on the stack for up to ROW_CACHE phases
+    let mut cache = [[0.0; MAX_COEF]; ROW_CACHE];
+    let cached = nphase <= ROW_CACHE;
+    if cached {
+        for (r, &p) in cache.iter_mut().zip(phase) {
+            phase_row(phase_angle(p), order, r);
+        }
+    }
+    let rows = |i: usize, g: &mut [f64; MAX_COEF]| {
+        if cached {
+            *g = cache[i];
+        } else {
+            phase_row(phase_angle(phase[i]), order, g);
+        }
+    };
+    let mut mcache = [[0.0; MAX_COEF]; ROW_CACHE];
+    let mcached = out_phase.len() <= ROW_CACHE;
+    if mcached {
+        for (r, &p) in mcache.iter_mut().zip(out_phase) {
+            map_row(sub_observer_longitude(p), order, r);
+        }
+    }
     // pass 1: every wavelength's normal matrix must factorise
     for j in 0..nwave {
-        let mut a = normal_matrix(nphase, xi, |i| flux_err[i * nwave + j], order);
+        let mut a = normal_matrix(nphase, rows, |i| flux_err[i * nwave + j], order);
         cholesky(&mut a, k)?;
     }
     // pass 2: fit, invert, propagate, write
     let mut g = [0.0; MAX_COEF];
     for j in 0..nwave {
-        let fit = fit_core(
+        let (fit, l) = fit_core(
             nphase,
-            xi,
+            rows,
             |i| flux[i * nwave + j],
             |i| flux_err[i * nwave + j],
             order,
-            true,
+            false,
         )?;
         let c = fit.coef();
-        let cov = fit.cov();
         for (o, &p) in out_phase.iter().enumerate() {
-            map_row(sub_observer_longitude(p), order, &mut g);
+            if mcached {
+                g = mcache[o];
+            } else {
+                map_row(sub_observer_longitude(p), order, &mut g);
+            }
             let val: f64 = g[..k].iter().zip(c).map(|(a, b)| a * b).sum();
+            // σ² = gᵀ (AᵀWA)⁻¹ g = |L⁻¹ g|² (forward substitution)
             let mut var = 0.0;
+            let mut v = [0.0; MAX_COEF];
             for r in 0..k {
-                let mut t = 0.0;
-                for s in 0..k {
-                    t += cov[r * k + s] * g[s];
+                let mut t = g[r];
+                for s in 0..r {
+                    t -= l[r][s] * v[s];
                 }
-                var += g[r] * t;
+                v[r] = t / l[r][r];
+                var += v[r] * v[r];
             }
             resolved[o * nwave + j] = val;
             resolved_err[o * nwave + j] = libm::sqrt(var.max(0.0));
@@ -111,3 +138,6 @@ pub fn resolve_spectra(
     }
     Ok(())
 }
+
+/// Phases (input and output) whose rows are cached on the stack.
+const ROW_CACHE: usize = 64;
