@@ -10,8 +10,8 @@
 //! non-linear transform ([`Stevenson2014Draws`], [`Stevenson2017Draws`]).
 //! Normal deviates: `rand_distr::StandardNormal` (Ziggurat); any
 //! `rand_core::Rng` (the C ABI seeds `rand_xoshiro::Xoshiro256PlusPlus`).
-//! Mean and standard deviation (Welford, ddof = 1) are accumulated in the
-//! outputs; percentiles (numpy's default linear interpolation) sort each
+//! Mean and standard deviation (ddof = 1; batches of 64 draws combined by
+//! Chan et al.'s stable parallel update) are accumulated in the outputs; percentiles (numpy's default linear interpolation) sort each
 //! longitude's draws in caller scratch ([`montecarlo_scratch_len`]).
 //!
 //! Validation of every wavelength happens before any output is written.
@@ -19,7 +19,7 @@
 //! linearised sigmas vs draws through the exact transform (tests/fourier).
 
 use super::map::{check_nullspace, map_coefficients, map_row, n_coef, MAX_COEF, MAX_ORDER};
-use super::physical::map_nonnegative;
+use super::physical::NonnegScreen;
 use super::reparam::{stevenson2014_coefficients, stevenson2017_coefficients};
 use super::uncertainty::{check_cov, cov_factor, Mat};
 use crate::error::{ensure_finite, ensure_len, Error};
@@ -284,6 +284,9 @@ impl CoefficientSampler for Stevenson2017Draws<'_> {
     }
 }
 
+/// Draws per batch of the mean/variance update.
+const BATCH: usize = 64;
+
 /// Longitudes whose map rows are cached on the stack.
 const LON_CACHE: usize = 64;
 
@@ -371,7 +374,7 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
     if need == usize::MAX || scratch.len() < need {
         return Err(Error::BadLength);
     }
-    let mut coef = [0.0; MAX_COEF];
+    let mut batch = [[0.0; MAX_COEF]; BATCH];
     let mut g = [0.0; MAX_COEF];
     // map rows cached on the stack for up to LON_CACHE longitudes
     let mut cache = [[0.0; MAX_COEF]; LON_CACHE];
@@ -387,24 +390,38 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
             mean[o * nwave + iw] = 0.0;
             std[o * nwave + iw] = 0.0;
         }
-        for d in 0..ndraw {
-            sampler.draw(rng, &mut coef[..k]);
-            let inv = 1.0 / (d + 1) as f64;
+        // batches of BATCH draws; per longitude the batch mean and M2 are
+        // combined with the running ones (Chan et al.'s parallel update)
+        let mut done = 0usize;
+        while done < ndraw {
+            let nb = (ndraw - done).min(BATCH);
+            for c in batch.iter_mut().take(nb) {
+                sampler.draw(rng, &mut c[..k]);
+            }
             for (o, &p) in phi.iter().enumerate() {
                 if cached {
                     g = cache[o];
                 } else {
                     map_row(p, order, &mut g);
                 }
-                let v: f64 = g[..k].iter().zip(&coef[..k]).map(|(a, b)| a * b).sum();
+                let mut vals = [0.0; BATCH];
+                for (v, c) in vals.iter_mut().zip(batch.iter()).take(nb) {
+                    *v = g[..k].iter().zip(&c[..k]).map(|(a, b)| a * b).sum();
+                }
+                let vals = &vals[..nb];
+                let mb = vals.iter().sum::<f64>() / nb as f64;
+                let m2b: f64 = vals.iter().map(|v| (v - mb) * (v - mb)).sum();
                 let idx = o * nwave + iw;
-                let delta = v - mean[idx];
-                mean[idx] += delta * inv;
-                std[idx] += delta * (v - mean[idx]);
+                let (na, nbf) = (done as f64, nb as f64);
+                let delta = mb - mean[idx];
+                let tot = na + nbf;
+                mean[idx] += delta * nbf / tot;
+                std[idx] += m2b + delta * delta * na * nbf / tot;
                 if npct > 0 {
-                    scratch[o * ndraw + d] = v;
+                    scratch[o * ndraw + done..o * ndraw + done + nb].copy_from_slice(vals);
                 }
             }
+            done += nb;
         }
         for o in 0..nlon {
             let idx = o * nwave + iw;
@@ -460,13 +477,14 @@ pub fn nonnegative_fraction<S: CoefficientSampler, R: Rng + ?Sized>(
     let k = n_coef(order);
     let mut coef = [0.0; MAX_COEF];
     let mut m = [0.0; MAX_COEF];
+    let screen = NonnegScreen::new();
     for (iw, o) in out.iter_mut().enumerate() {
         sampler.prepare(iw)?;
         let mut good = 0usize;
         for _ in 0..ndraw {
             sampler.draw(rng, &mut coef[..k]);
             if map_coefficients(&coef[..k], order, &mut m[..k]).is_ok()
-                && map_nonnegative(&m[..k], order)
+                && screen.nonnegative(&m[..k], order)
             {
                 good += 1;
             }

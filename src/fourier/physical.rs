@@ -170,16 +170,56 @@ pub fn map_is_negative(coef: &[f64], order: usize) -> Result<bool> {
     Ok(map_minimum(coef, order)?.1 < 0.0)
 }
 
-/// Non-negativity of a map from its map coefficients, with quick accept
-/// (a0 ≥ Σ r_k) before the exact minimum.
-pub(crate) fn map_nonnegative(mapcoef: &[f64], order: usize) -> bool {
-    let t = Trig::new(mapcoef, order);
-    let (m1, _, _) = t.bounds();
-    if t.m[0] - m1 >= 0.0 {
-        return true;
+/// Points of the screening grid of [`NonnegScreen`].
+const NSCREEN: usize = 32;
+
+/// cos kφ, sin kφ on a 32-point grid, built once per Monte Carlo run so that
+/// most draws are decided without a root search.
+pub(crate) struct NonnegScreen {
+    cs: [[(f64, f64); MAX_ORDER]; NSCREEN],
+}
+
+impl NonnegScreen {
+    pub(crate) fn new() -> Self {
+        let mut cs = [[(0.0, 0.0); MAX_ORDER]; NSCREEN];
+        for (i, row) in cs.iter_mut().enumerate() {
+            let phi = 2.0 * PI * i as f64 / NSCREEN as f64;
+            for (k, e) in row.iter_mut().enumerate() {
+                let (s, c) = libm::sincos((k + 1) as f64 * phi);
+                *e = (c, s);
+            }
+        }
+        NonnegScreen { cs }
     }
-    if t.m[0] + m1 < 0.0 {
-        return false;
+
+    /// Non-negativity of a map from its map coefficients: quick accept
+    /// (a0 ≥ Σ r_k), quick reject (a negative grid value), certified accept
+    /// (grid minimum − M2 h²/8 ≥ 0, since |J″| ≤ M2 bounds the dip between
+    /// grid points), otherwise the exact minimum.
+    pub(crate) fn nonnegative(&self, mapcoef: &[f64], order: usize) -> bool {
+        let t = Trig::new(mapcoef, order);
+        let (m1, m2, _) = t.bounds();
+        if t.m[0] - m1 >= 0.0 {
+            return true;
+        }
+        if t.m[0] + m1 < 0.0 {
+            return false;
+        }
+        let mut gmin = f64::INFINITY;
+        for row in &self.cs {
+            let mut v = t.m[0];
+            for (k, &(c, s)) in row.iter().enumerate().take(order) {
+                v += t.m[2 * k + 1] * c + t.m[2 * k + 2] * s;
+            }
+            if v < 0.0 {
+                return false;
+            }
+            gmin = gmin.min(v);
+        }
+        let h = 2.0 * PI / NSCREEN as f64;
+        if gmin - m2 * h * h / 8.0 >= 0.0 {
+            return true;
+        }
+        t.minimum().1 >= 0.0
     }
-    t.minimum().1 >= 0.0
 }
