@@ -65,7 +65,7 @@ pub(crate) fn cholesky(a: &mut Sq, k: usize) -> Result<()> {
         for m in 0..j {
             d -= a[j][m] * a[j][m];
         }
-        if !(d > 1e-12 * diag) || !d.is_finite() {
+        if d.partial_cmp(&(1e-12 * diag)) != Some(core::cmp::Ordering::Greater) || !d.is_finite() {
             return Err(Error::Singular);
         }
         let l = libm::sqrt(d);
@@ -202,7 +202,16 @@ pub(crate) fn fit_core(
             }
         }
     }
-    Ok((FourierFit { order, n, coef: c, cov, chi2 }, l))
+    Ok((
+        FourierFit {
+            order,
+            n,
+            coef: c,
+            cov,
+            chi2,
+        },
+        l,
+    ))
 }
 
 /// Weighted least-squares fit of `y ± sigma` at phase angles `xi` (rad from
@@ -219,7 +228,15 @@ pub(crate) fn fit_core(
 /// ```
 pub fn fourier_fit(xi: &[f64], y: &[f64], sigma: &[f64], order: usize) -> Result<FourierFit> {
     check_fit_inputs(xi, y, sigma, order)?;
-    fit_core(xi.len(), |i, g| phase_row(xi[i], order, g), |i| y[i], |i| sigma[i], order, true).map(|f| f.0)
+    fit_core(
+        xi.len(),
+        |i, g| phase_row(xi[i], order, g),
+        |i| y[i],
+        |i| sigma[i],
+        order,
+        true,
+    )
+    .map(|f| f.0)
 }
 
 /// Information criterion used by [`select_order`].
@@ -259,7 +276,15 @@ pub fn select_order(
         if xi.len() < n_coef(order) {
             break;
         }
-        let f = fit_core(xi.len(), |i, g| phase_row(xi[i], order, g), |i| y[i], |i| sigma[i], order, true)?.0;
+        let f = fit_core(
+            xi.len(),
+            |i, g| phase_row(xi[i], order, g),
+            |i| y[i],
+            |i| sigma[i],
+            order,
+            true,
+        )?
+        .0;
         let score = |f: &FourierFit| match criterion {
             Criterion::Bic => f.bic(),
             Criterion::Aic => f.aic(),

@@ -67,7 +67,7 @@ pub fn transfer_factor(k: usize) -> f64 {
         1 => PI / 4.0,
         _ if k % 2 == 1 => 0.0,
         _ => {
-            let sign = if (k / 2) % 2 == 0 { 1.0 } else { -1.0 };
+            let sign = if (k / 2).is_multiple_of(2) { 1.0 } else { -1.0 };
             let kf = k as f64;
             sign / (1.0 - kf * kf)
         }

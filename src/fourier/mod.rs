@@ -14,6 +14,9 @@
 //! Fixed-size kernels (fit, covariance checks, Monte Carlo) support orders up
 //! to [`MAX_ORDER`] = 4 (9 coefficients) and return `BadLength` beyond.
 
+// Index loops read like the linear algebra they implement.
+#![allow(clippy::needless_range_loop)]
+
 mod difference;
 mod fit;
 mod map;

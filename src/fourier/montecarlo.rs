@@ -71,7 +71,7 @@ impl<'a> GaussianCoefficients<'a> {
             return Err(Error::BadLength);
         }
         let k = n_coef(order);
-        if mean.is_empty() || mean.len() % k != 0 {
+        if mean.is_empty() || !mean.len().is_multiple_of(k) {
             return Err(Error::BadLength);
         }
         let nwave = mean.len() / k;
@@ -137,7 +137,7 @@ impl CoefficientSampler for GaussianCoefficients<'_> {
 }
 
 fn check_params(params: &[f64], sigma: &[f64], np: usize) -> Result<usize> {
-    if params.is_empty() || params.len() % np != 0 {
+    if params.is_empty() || !params.len().is_multiple_of(np) {
         return Err(Error::BadLength);
     }
     ensure_len(sigma.len(), params.len())?;

@@ -16,7 +16,9 @@
 //! of Cubillos et al. (2021) within 1 published σ at all 272 points.
 
 use super::fit::{cholesky, fit_core, normal_matrix};
-use super::map::{map_row, n_coef, phase_angle, phase_row, sub_observer_longitude, MAX_COEF, MAX_ORDER};
+use super::map::{
+    map_row, n_coef, phase_angle, phase_row, sub_observer_longitude, MAX_COEF, MAX_ORDER,
+};
 use crate::error::{ensure_finite, ensure_len, Error};
 use crate::Result;
 

@@ -4,8 +4,9 @@
 //! - Stevenson et al. (2014) HST form F(t) = F0 + c1 cos(2π/P [(t − t_e) − Δt]),
 //!   Δt in minutes, P in days: ξ1 = 2π Δt / (1440 P), C1 = c1 cos ξ1,
 //!   D1 = c1 sin ξ1.
-//! - Stevenson et al. (2017) Spitzer form F(t) = F0 + c1 cos(2π/P [t − c2])
-//!   + c3 cos(4π/P [t − c4]): ξ1 = 2π (c2 − t_e)/P, ξ3 = 2π (c4 − t_e)/P,
+//! - Stevenson et al. (2017) Spitzer form
+//!   F(t) = F0 + c1 cos(2π/P [t − c2]) + c3 cos(4π/P [t − c4]):
+//!   ξ1 = 2π (c2 − t_e)/P, ξ3 = 2π (c4 − t_e)/P,
 //!   C1 = c1 cos ξ1, D1 = c1 sin ξ1, C2 = c3 cos 2ξ3, D2 = c3 sin 2ξ3.
 //! - eclipse depth → F0: the eclipse depth is F(ξ = 0) = F0 + Σ_k C_k.
 //!
@@ -180,7 +181,7 @@ fn fill_cov<const N: usize>(jac: &[[f64; N]; N], sigma: &[f64], cov: &mut [f64])
 /// assert!((f0 - 4e-4).abs() < 1e-19);
 /// ```
 pub fn f0_from_eclipse_depth(depth: f64, coef: &[f64]) -> Result<f64> {
-    if coef.len() % 2 == 0 {
+    if coef.len().is_multiple_of(2) {
         return Err(Error::BadLength);
     }
     ensure_finite(coef)?;

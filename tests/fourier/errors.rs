@@ -14,8 +14,8 @@ fn pipeline_bad_input() {
     let f: Vec<f64> = (0..45).map(|i| 1e-4 * (1.0 + (i as f64).sin())).collect();
     let e = vec![1e-5; 45];
     let op = [0.0, 0.5];
-    let mut r = vec![CANARY; 6];
-    let mut re = vec![CANARY; 6];
+    let mut r = [CANARY; 6];
+    let mut re = [CANARY; 6];
     let mut call = |ph: &[f64], f: &[f64], e: &[f64], nw: usize, order: usize, op: &[f64]| {
         let n = op.len() * nw;
         let res = resolve_spectra(

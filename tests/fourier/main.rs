@@ -1,6 +1,9 @@
 //! Tests of `fourier/`: map inversion exactness, uncertainties vs Monte
 //! Carlo, App. B/C, the fit, the pipeline on the published WASP-43b data,
 //! positivity, and bad input.
+#![allow(clippy::needless_range_loop)]
+// shared helpers, formatted by their owner
+#[rustfmt::skip]
 #[path = "../common/mod.rs"]
 mod common;
 
