@@ -177,6 +177,25 @@ respect_status respect_montecarlo_map(const double *coef, const double *cov, siz
 // Each pointer holds the number of doubles its shape says.
 respect_status respect_nonnegative_fraction(const double *coef, const double *cov, size_t nwave, size_t order, size_t ndraw, uint64_t seed, double *out);
 
+// Monte Carlo of the map through the exact Stevenson et al. (2017)
+// transform: independent normal draws of `params` `[nwave][5]`
+// (`[F0, c1, c2, c3, c4]`) with `sigma` `[nwave][5]`, period and eclipse time
+// `t_e`; outputs as [`respect_montecarlo_map`].
+//
+// # Safety
+// Each pointer holds the number of doubles its shape says; the outputs must
+// not overlap each other or the inputs.
+respect_status respect_montecarlo_map_stevenson2017(const double *params, const double *sigma, size_t nwave, double period, double t_e, const double *phi, size_t nlon, size_t ndraw, uint64_t seed, const double *percentiles, size_t npct, double *scratch, size_t nscratch, double *mean, double *stddev, double *pct);
+
+// Monte Carlo of the map through the exact Stevenson et al. (2014)
+// transform: `params` `[nwave][3]` (`[F0, c1, Δt (min)]`) ± `sigma`, period
+// (days); outputs as [`respect_montecarlo_map`].
+//
+// # Safety
+// Each pointer holds the number of doubles its shape says; the outputs must
+// not overlap each other or the inputs.
+respect_status respect_montecarlo_map_stevenson2014(const double *params, const double *sigma, size_t nwave, double period, const double *phi, size_t nlon, size_t ndraw, uint64_t seed, const double *percentiles, size_t npct, double *scratch, size_t nscratch, double *mean, double *stddev, double *pct);
+
 // Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
 // and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.
 double respect_planck_wn(double wn, double temp);

@@ -124,5 +124,26 @@ int main(void) {
     CHECK_STATUS(respect_map_minimum(coef, 2, &pm, &jm), RESPECT_OK);
     CHECK(jm < 1.0);
   }
+  /* Monte Carlo through the exact Stevenson et al. (2017) transform */
+  {
+    double p[5] = {2.3e-3, 1.9e-3, -0.02, 2.0e-4, 0.01}, s[5] = {4e-5, 5e-5, 0.002, 3e-5, 0.004};
+    double c[5], v[25], phi[2] = {0.0, 1.0}, lin[2], mean[2], sd[2];
+    CHECK_STATUS(respect_stevenson2017_to_fourier(p, s, 0.813475, 0.0, c, v), RESPECT_OK);
+    CHECK_STATUS(respect_map_sigma(v, 2, phi, 2, lin), RESPECT_OK);
+    CHECK_STATUS(respect_montecarlo_map_stevenson2017(p, s, 1, 0.813475, 0.0, phi, 2, 10000, 3u, NULL, 0, NULL, 0,
+                                                      mean, sd, NULL),
+                 RESPECT_OK);
+    CHECK_REL(sd[0], lin[0], 0.03);
+    CHECK_REL(sd[1], lin[1], 0.03);
+    fill_canary(mean, 2);
+    fill_canary(sd, 2);
+    CHECK_STATUS(respect_montecarlo_map_stevenson2017(p, s, 1, -1.0, 0.0, phi, 2, 10000, 3u, NULL, 0, NULL, 0,
+                                                      mean, sd, NULL),
+                 RESPECT_ERR_DOMAIN);
+    CHECK_STATUS(respect_montecarlo_map_stevenson2017(p, s, 1, 0.8, 0.0, phi, 2, 10000, 3u, NULL, 0, NULL, 0,
+                                                      mean, mean, NULL),
+                 RESPECT_ERR_OVERLAP);
+    CHECK(untouched(mean, 2) && untouched(sd, 2));
+  }
   return check_report("test_fourier");
 }

@@ -437,3 +437,154 @@ pub unsafe extern "C" fn respect_nonnegative_fraction(
         ))
     })
 }
+
+/// Shared body of the Monte Carlo shims.
+///
+/// # Safety
+/// As the callers.
+#[allow(clippy::too_many_arguments)]
+unsafe fn mc_outputs<S: crate::CoefficientSampler>(
+    sampler: &mut S,
+    inputs: [&[f64]; 2],
+    phi: &[f64],
+    ndraw: usize,
+    seed: u64,
+    percentiles: *const f64,
+    npct: usize,
+    scratch: *mut f64,
+    nscratch: usize,
+    mean: *mut f64,
+    stddev: *mut f64,
+    pct: *mut f64,
+) -> FfiResult<()> {
+    use rand_xoshiro::rand_core::SeedableRng;
+    let nwave = sampler.nwave();
+    let nlon = phi.len();
+    let q = if npct == 0 {
+        &[][..]
+    } else {
+        unsafe { input(percentiles, npct) }?
+    };
+    let nout = checked_len(nlon, nwave)?;
+    let [a, b] = [inputs[0], inputs[1]];
+    let m = unsafe { output(mean, nout, &[a, b, phi, q]) }?;
+    let s = unsafe { output(stddev, nout, &[a, b, phi, q, m]) }?;
+    let pc: &mut [f64] = if npct == 0 {
+        &mut []
+    } else {
+        unsafe { output(pct, checked_len(nout, npct)?, &[a, b, phi, q, m, s]) }?
+    };
+    let sc: &mut [f64] = if nscratch == 0 {
+        &mut []
+    } else {
+        unsafe { output(scratch, nscratch, &[a, b, phi, q, m, s, pc]) }?
+    };
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    status(crate::montecarlo_map(
+        sampler, &mut rng, phi, ndraw, q, sc, m, s, pc,
+    ))
+}
+
+/// Monte Carlo of the map through the exact Stevenson et al. (2017)
+/// transform: independent normal draws of `params` `[nwave][5]`
+/// (`[F0, c1, c2, c3, c4]`) with `sigma` `[nwave][5]`, period and eclipse time
+/// `t_e`; outputs as [`respect_montecarlo_map`].
+///
+/// # Safety
+/// Each pointer holds the number of doubles its shape says; the outputs must
+/// not overlap each other or the inputs.
+#[no_mangle]
+pub unsafe extern "C" fn respect_montecarlo_map_stevenson2017(
+    params: *const f64,
+    sigma: *const f64,
+    nwave: usize,
+    period: f64,
+    t_e: f64,
+    phi: *const f64,
+    nlon: usize,
+    ndraw: usize,
+    seed: u64,
+    percentiles: *const f64,
+    npct: usize,
+    scratch: *mut f64,
+    nscratch: usize,
+    mean: *mut f64,
+    stddev: *mut f64,
+    pct: *mut f64,
+) -> respect_status {
+    guard(|| {
+        let n = checked_len(nwave, 5)?;
+        let p = unsafe { input(params, n) }?;
+        let s = unsafe { input(sigma, n) }?;
+        let x = unsafe { input(phi, nlon) }?;
+        at_least(nwave, 1)?;
+        let mut sampler = status(crate::Stevenson2017Draws::new(p, s, period, t_e))?;
+        unsafe {
+            mc_outputs(
+                &mut sampler,
+                [p, s],
+                x,
+                ndraw,
+                seed,
+                percentiles,
+                npct,
+                scratch,
+                nscratch,
+                mean,
+                stddev,
+                pct,
+            )
+        }
+    })
+}
+
+/// Monte Carlo of the map through the exact Stevenson et al. (2014)
+/// transform: `params` `[nwave][3]` (`[F0, c1, Δt (min)]`) ± `sigma`, period
+/// (days); outputs as [`respect_montecarlo_map`].
+///
+/// # Safety
+/// Each pointer holds the number of doubles its shape says; the outputs must
+/// not overlap each other or the inputs.
+#[no_mangle]
+pub unsafe extern "C" fn respect_montecarlo_map_stevenson2014(
+    params: *const f64,
+    sigma: *const f64,
+    nwave: usize,
+    period: f64,
+    phi: *const f64,
+    nlon: usize,
+    ndraw: usize,
+    seed: u64,
+    percentiles: *const f64,
+    npct: usize,
+    scratch: *mut f64,
+    nscratch: usize,
+    mean: *mut f64,
+    stddev: *mut f64,
+    pct: *mut f64,
+) -> respect_status {
+    guard(|| {
+        let n = checked_len(nwave, 3)?;
+        let p = unsafe { input(params, n) }?;
+        let s = unsafe { input(sigma, n) }?;
+        let x = unsafe { input(phi, nlon) }?;
+        at_least(nwave, 1)?;
+        let mut sampler = status(crate::Stevenson2014Draws::new(p, s, period))?;
+        unsafe {
+            mc_outputs(
+                &mut sampler,
+                [p, s],
+                x,
+                ndraw,
+                seed,
+                percentiles,
+                npct,
+                scratch,
+                nscratch,
+                mean,
+                stddev,
+                pct,
+            )
+        }
+    })
+}

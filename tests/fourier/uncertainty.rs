@@ -207,3 +207,95 @@ fn appendix_c_formulas() {
     let depth = c[0] + c[1] + c[3];
     assert!((f0_from_eclipse_depth(depth, &c).unwrap() - c[0]).abs() < 1e-18);
 }
+
+#[test]
+fn appendix_c_spitzer_linearised_vs_exact_monte_carlo() {
+    // Stevenson et al. 2017 4.5 µm-like parameters, small errors: agree to 3 %
+    let (period, te) = (0.813475, 0.0);
+    let p = [2.3e-3, 1.9e-3, -0.02, 2.0e-4, 0.01];
+    let s = [4e-5, 5e-5, 0.002, 3e-5, 0.004];
+    let (mut c, mut v) = ([0.0; 5], [0.0; 25]);
+    stevenson2017_to_fourier(&p, &s, period, te, &mut c, &mut v).unwrap();
+    let phi = lons(8);
+    let mut lin = vec![0.0; 8];
+    map_sigma_cov(&v, 2, &phi, &mut lin).unwrap();
+    let mut smp = Stevenson2017Draws::new(&p, &s, period, te).unwrap();
+    let (mut mean, mut std) = (vec![0.0; 8], vec![0.0; 8]);
+    montecarlo_map(
+        &mut smp,
+        &mut rng(8),
+        &phi,
+        10_000,
+        &[],
+        &mut [],
+        &mut mean,
+        &mut std,
+        &mut [],
+    )
+    .unwrap();
+    let mut j = vec![0.0; 8];
+    longitude_map(&c, 2, &phi, &mut j).unwrap();
+    for i in 0..8 {
+        assert!(
+            (std[i] / lin[i] - 1.0).abs() < 0.03,
+            "lon {i}: {} vs {}",
+            std[i],
+            lin[i]
+        );
+        assert!((mean[i] - j[i]).abs() < 0.05 * lin[i]);
+    }
+}
+
+#[test]
+fn percentiles_match_numpy_linear_definition() {
+    // 101 draws: the percentile of a sorted copy, numpy's default 'linear'
+    let (c, cov) = fitted_cov();
+    let phi = [0.3, -1.2];
+    let q = [0.0, 2.5, 50.0, 97.5, 100.0, 33.3];
+    let nd = 101;
+    let mut scratch = vec![0.0; montecarlo_scratch_len(nd, 2, q.len())];
+    let (mut m, mut s, mut pc) = (vec![0.0; 2], vec![0.0; 2], vec![0.0; 2 * q.len()]);
+    let mut smp = GaussianCoefficients::new(&c, &cov, 2).unwrap();
+    montecarlo_map(
+        &mut smp,
+        &mut rng(9),
+        &phi,
+        nd,
+        &q,
+        &mut scratch,
+        &mut m,
+        &mut s,
+        &mut pc,
+    )
+    .unwrap();
+    // redraw the same values
+    let mut smp = GaussianCoefficients::new(&c, &cov, 2).unwrap();
+    smp.prepare(0).unwrap();
+    let mut r = rng(9);
+    let mut vals = vec![vec![0.0; nd]; 2];
+    let mut coef = [0.0; 5];
+    for d in 0..nd {
+        smp.draw(&mut r, &mut coef);
+        let mut o = [0.0; 2];
+        longitude_map(&coef, 2, &phi, &mut o).unwrap();
+        vals[0][d] = o[0];
+        vals[1][d] = o[1];
+    }
+    for (l, v) in vals.iter_mut().enumerate() {
+        let mean: f64 = v.iter().sum::<f64>() / nd as f64;
+        let var: f64 = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (nd - 1) as f64;
+        assert!((m[l] - mean).abs() < 1e-12 * mean.abs().max(1e-4));
+        assert!((s[l] / var.sqrt() - 1.0).abs() < 1e-10);
+        v.sort_by(f64::total_cmp);
+        for (iq, &qq) in q.iter().enumerate() {
+            let h = (nd - 1) as f64 * qq / 100.0;
+            let lo = h.floor() as usize;
+            let hi = (lo + 1).min(nd - 1);
+            let want = v[lo] + (h - lo as f64) * (v[hi] - v[lo]);
+            assert!(
+                (pc[iq * 2 + l] - want).abs() <= 1e-15 * want.abs().max(1e-4),
+                "q {qq}"
+            );
+        }
+    }
+}
