@@ -78,6 +78,23 @@ fn reproduces_published_resolved_spectra() {
 }
 
 #[test]
+fn the_data_pin_the_longitude_convention() {
+    // φ = +2π(p − 0.5) (equivalently, +D_k in the map) is what resolving at
+    // phase 1 − p gives: the published spectra rule it out.
+    let Some(dir) = common::wasp43b_dir() else {
+        return;
+    };
+    let (pp, _, pv, pe) = load(&dir.join("respect2021_resolved_spectra.csv"));
+    let flipped: Vec<f64> = pp.iter().map(|p| 1.0 - p).collect();
+    let (_, r, _) = resolve(&dir, &flipped);
+    let off = (0..pv.len())
+        .filter(|&i| (r[i] - pv[i]).abs() > pe[i])
+        .count();
+    eprintln!("mirrored longitude convention: {off} of 272 points off by > 1 published sigma");
+    assert!(off > 50, "{off}");
+}
+
+#[test]
 fn three_phase_release() {
     // respect2021_resolved_3phase.csv was derived from the published fits of
     // Stevenson et al. 2017 (HST) and Mendonca et al. 2018 (Spitzer). The HST
