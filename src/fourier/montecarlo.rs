@@ -55,7 +55,7 @@ pub struct GaussianCoefficients<'a> {
     order: usize,
     nwave: usize,
     iw: usize,
-    l: Mat,
+    l: [[f64; MAX_COEF]; MAX_COEF],
 }
 
 impl<'a> GaussianCoefficients<'a> {
@@ -82,7 +82,7 @@ impl<'a> GaussianCoefficients<'a> {
             order,
             nwave,
             iw: usize::MAX,
-            l: Mat::zeros(),
+            l: [[0.0; MAX_COEF]; MAX_COEF],
         })
     }
 }
@@ -110,7 +110,12 @@ impl CoefficientSampler for GaussianCoefficients<'_> {
                 }
             }
         }
-        self.l = cov_factor(&m);
+        let l: Mat = cov_factor(&m);
+        for i in 0..MAX_COEF {
+            for j in 0..MAX_COEF {
+                self.l[i][j] = l[(i, j)];
+            }
+        }
         self.iw = iw;
         Ok(())
     }
@@ -121,12 +126,12 @@ impl CoefficientSampler for GaussianCoefficients<'_> {
             *v = normal(rng);
         }
         let mean = &self.mean[self.iw * k..(self.iw + 1) * k];
-        for i in 0..k {
-            let mut s = mean[i];
-            for (j, zj) in z.iter().enumerate().take(k) {
-                s += self.l[(i, j)] * zj;
-            }
-            coef[i] = s;
+        for ((c, &m), row) in coef.iter_mut().zip(mean).zip(&self.l) {
+            *c = m + row[..k]
+                .iter()
+                .zip(&z[..k])
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
         }
         // the nullspace harmonics have zero variance: keep them exactly 0
         for kk in (3..=self.order).step_by(2) {
@@ -284,6 +289,23 @@ impl CoefficientSampler for Stevenson2017Draws<'_> {
     }
 }
 
+/// Σ f(v) in four independent accumulators (breaks the dependency chain of
+/// a serial sum so it pipelines).
+fn sum4(vals: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let mut acc = [0.0; 4];
+    let mut chunks = vals.chunks_exact(4);
+    for c in &mut chunks {
+        for (a, &v) in acc.iter_mut().zip(c) {
+            *a += f(v);
+        }
+    }
+    let mut tail = 0.0;
+    for &v in chunks.remainder() {
+        tail += f(v);
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
 /// Draws per batch of the mean/variance update.
 const BATCH: usize = 64;
 
@@ -374,7 +396,8 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
     if need == usize::MAX || scratch.len() < need {
         return Err(Error::BadLength);
     }
-    let mut batch = [[0.0; MAX_COEF]; BATCH];
+    let mut batch = [[0.0; BATCH]; MAX_COEF]; // coefficient-major: vectorises over draws
+    let mut coef = [0.0; MAX_COEF];
     let mut g = [0.0; MAX_COEF];
     // map rows cached on the stack for up to LON_CACHE longitudes
     let mut cache = [[0.0; MAX_COEF]; LON_CACHE];
@@ -395,8 +418,11 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
         let mut done = 0usize;
         while done < ndraw {
             let nb = (ndraw - done).min(BATCH);
-            for c in batch.iter_mut().take(nb) {
-                sampler.draw(rng, &mut c[..k]);
+            for b in 0..nb {
+                sampler.draw(rng, &mut coef[..k]);
+                for m in 0..k {
+                    batch[m][b] = coef[m];
+                }
             }
             for (o, &p) in phi.iter().enumerate() {
                 if cached {
@@ -405,12 +431,15 @@ pub fn montecarlo_map<S: CoefficientSampler, R: Rng + ?Sized>(
                     map_row(p, order, &mut g);
                 }
                 let mut vals = [0.0; BATCH];
-                for (v, c) in vals.iter_mut().zip(batch.iter()).take(nb) {
-                    *v = g[..k].iter().zip(&c[..k]).map(|(a, b)| a * b).sum();
+                for m in 0..k {
+                    let gm = g[m];
+                    for (v, c) in vals.iter_mut().zip(&batch[m]) {
+                        *v += gm * c;
+                    }
                 }
                 let vals = &vals[..nb];
-                let mb = vals.iter().sum::<f64>() / nb as f64;
-                let m2b: f64 = vals.iter().map(|v| (v - mb) * (v - mb)).sum();
+                let mb = sum4(vals, |v| v) / nb as f64;
+                let m2b = sum4(vals, |v| (v - mb) * (v - mb));
                 let idx = o * nwave + iw;
                 let (na, nbf) = (done as f64, nb as f64);
                 let delta = mb - mean[idx];
