@@ -145,7 +145,8 @@ pub(crate) fn normal_matrix(
     a
 }
 
-/// The fit core: `y(i)`, `sigma(i)` accessors so the pipeline can fit strided columns.
+/// The fit core: `y(i)`, `sigma(i)` accessors so the pipeline can fit strided
+/// columns; `factor` is the Cholesky factor of AᵀWA when already known.
 pub(crate) fn fit_core(
     n: usize,
     rows: impl Fn(usize, &mut [f64; MAX_COEF]) + Copy,
@@ -153,10 +154,17 @@ pub(crate) fn fit_core(
     sigma: impl Fn(usize) -> f64 + Copy,
     order: usize,
     with_cov: bool,
+    factor: Option<&Sq>,
 ) -> Result<(FourierFit, Sq)> {
     let k = n_coef(order);
-    let mut l = normal_matrix(n, rows, sigma, order);
-    cholesky(&mut l, k)?;
+    let l = match factor {
+        Some(l) => *l,
+        None => {
+            let mut l = normal_matrix(n, rows, sigma, order);
+            cholesky(&mut l, k)?;
+            l
+        }
+    };
     let mut g = [0.0; MAX_COEF];
     let rhs = |c: &[f64; MAX_COEF], g: &mut [f64; MAX_COEF]| -> ([f64; MAX_COEF], f64) {
         let mut b = [0.0; MAX_COEF];
@@ -235,6 +243,7 @@ pub fn fourier_fit(xi: &[f64], y: &[f64], sigma: &[f64], order: usize) -> Result
         |i| sigma[i],
         order,
         true,
+        None,
     )
     .map(|f| f.0)
 }
@@ -283,6 +292,7 @@ pub fn select_order(
             |i| sigma[i],
             order,
             true,
+            None,
         )?
         .0;
         let score = |f: &FourierFit| match criterion {

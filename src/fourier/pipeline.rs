@@ -15,7 +15,7 @@
 //! Stevenson et al. (2017), order 2, reproduce the published resolved spectra
 //! of Cubillos et al. (2021) within 1 published σ at all 272 points.
 
-use super::fit::{cholesky, fit_core, normal_matrix};
+use super::fit::{cholesky, fit_core, normal_matrix, Sq};
 use super::map::{
     map_row, n_coef, phase_angle, phase_row, sub_observer_longitude, MAX_COEF, MAX_ORDER,
 };
@@ -99,14 +99,20 @@ pub fn resolve_spectra(
             map_row(sub_observer_longitude(p), order, r);
         }
     }
-    // pass 1: every wavelength's normal matrix must factorise
+    // pass 1: every wavelength's normal matrix must factorise; the factors
+    // of the first FACTOR_CACHE wavelengths are kept (packed) for pass 2
+    let mut packed = [[0.0; PACKED]; FACTOR_CACHE];
     for j in 0..nwave {
         let mut a = normal_matrix(nphase, rows, |i| flux_err[i * nwave + j], order);
         cholesky(&mut a, k)?;
+        if let Some(pk) = packed.get_mut(j) {
+            pack(&a, k, pk);
+        }
     }
     // pass 2: fit, invert, propagate, write
     let mut g = [0.0; MAX_COEF];
     for j in 0..nwave {
+        let known = packed.get(j).map(|pk| unpack(pk, k));
         let (fit, l) = fit_core(
             nphase,
             rows,
@@ -114,6 +120,7 @@ pub fn resolve_spectra(
             |i| flux_err[i * nwave + j],
             order,
             false,
+            known.as_ref(),
         )?;
         let c = fit.coef();
         for (o, &p) in out_phase.iter().enumerate() {
@@ -139,6 +146,33 @@ pub fn resolve_spectra(
         }
     }
     Ok(())
+}
+
+/// Wavelengths whose Cholesky factors pass 1 keeps for pass 2 (7.5 KiB).
+const FACTOR_CACHE: usize = 64;
+/// Packed lower triangle of a factor of order ≤ 2 (k ≤ 5).
+const PACKED: usize = 15;
+
+fn pack(l: &Sq, k: usize, out: &mut [f64; PACKED]) {
+    let mut n = 0;
+    for i in 0..k {
+        for j in 0..=i {
+            out[n] = l[i][j];
+            n += 1;
+        }
+    }
+}
+
+fn unpack(p: &[f64; PACKED], k: usize) -> Sq {
+    let mut l = [[0.0; MAX_COEF]; MAX_COEF];
+    let mut n = 0;
+    for i in 0..k {
+        for j in 0..=i {
+            l[i][j] = p[n];
+            n += 1;
+        }
+    }
+    l
 }
 
 /// Phases (input and output) whose rows are cached on the stack.
