@@ -39,7 +39,6 @@ pub use disk::*;
 #[allow(unused_imports)] // filled by later issues
 pub use emission::*;
 pub use error::{Error, Result};
-#[allow(unused_imports)] // filled by later issues
 pub use fourier::*;
 pub use radiation::*;
 pub use special::*;

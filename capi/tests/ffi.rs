@@ -355,37 +355,13 @@ fn install_and_pkg_config() {
     }
 }
 
-/// fortran/respect.f90 declares every entry point of the header with the
-/// same C name, and its status constants equal the header's.
+/// python/respect/_api.py and fortran/respect.f90 are generated from the
+/// header by scripts/gen_bindings.py; they must be up to date.
 #[test]
-fn fortran_module_matches_header() {
-    let header = std::fs::read_to_string(root().join("include/respect.h")).unwrap();
-    let f90 = std::fs::read_to_string(root().join("fortran/respect.f90")).unwrap();
-    let mut missing = Vec::new();
-    for line in header.lines() {
-        if let Some(i) = line.find("respect_") {
-            let rest = &line[i..];
-            if let Some(paren) = rest.find('(') {
-                let name = &rest[..paren];
-                if !line.trim_start().starts_with("//")
-                    && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-                    && !f90.contains(&format!("name=\"{name}\""))
-                {
-                    missing.push(name.to_string());
-                }
-            }
-        }
-        let t = line.trim();
-        if let Some(def) = t.strip_prefix("RESPECT_").filter(|d| d.contains(" = ")) {
-            let (name, value) = def.trim_end_matches(',').split_once(" = ").unwrap();
-            let want = format!("RESPECT_{name} = {value}");
-            assert!(f90.contains(&want), "fortran/respect.f90 lacks `{want}`");
-        }
-    }
-    assert!(
-        missing.is_empty(),
-        "entry points without a Fortran interface: {missing:?}"
-    );
+fn bindings_are_generated_from_header() {
+    run(Command::new("python3")
+        .arg(root().join("scripts/gen_bindings.py"))
+        .arg("--check"));
 }
 
 /// The Fortran example (which checks its own results) built with

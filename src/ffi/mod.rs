@@ -29,7 +29,6 @@ pub use atmosphere::*;
 pub use disk::*;
 #[allow(unused_imports)] // filled by later issues
 pub use emission::*;
-#[allow(unused_imports)] // filled by later issues
 pub use fourier::*;
 pub use radiation::*;
 pub use special::*;

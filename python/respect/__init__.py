@@ -38,7 +38,7 @@ __all__ = [
 ]
 
 HAVE_NUMPY = _np is not None
-_ROOT = pathlib.Path(__file__).resolve().parents[1]
+_ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def _candidates():
@@ -140,26 +140,11 @@ _ERRORS = {
 
 # --- the declarations, once -------------------------------------------------
 
-_D = ctypes.c_double
-_PD = ctypes.POINTER(ctypes.c_double)
-_PI32 = ctypes.POINTER(ctypes.c_int32)
-_SZ = ctypes.c_size_t
-_I32 = ctypes.c_int32
-_U64 = ctypes.c_uint64
-_STR = ctypes.c_char_p
+from ._api import _D, _PD  # noqa: E402
 
-# name: (restype, argtypes). One line per entry point of include/respect.h;
-# tests check that every header function is declared here.
-_API = {
-    "respect_status_message": (_STR, [_I32]),
-    "respect_version": (_STR, []),
-    "respect_expn": (_D, [_I32, _D]),
-    "respect_expn_array": (_I32, [_I32, _PD, _SZ, _PD]),
-    "respect_planck_wn": (_D, [_D, _D]),
-    "respect_planck_wn_2d": (_I32, [_PD, _SZ, _PD, _SZ, _PD]),
-    "respect_disk_weights": (_I32, [_SZ, _SZ, _SZ, _PD, _SZ, _PD, _SZ, _PD]),
-    "respect_disk_flux_nodes": (_I32, [_SZ, _SZ, _SZ, _PD, _SZ, _PD, _SZ, _PD, _SZ, _PD]),
-}
+# Every entry point's (restype, argtypes) is declared once, in _api.API,
+# generated from include/respect.h by scripts/gen_bindings.py.
+from ._api import API as _API, CONSTANTS  # noqa: E402
 
 
 class _Api:
@@ -167,7 +152,7 @@ class _Api:
 
 
 api = _Api()
-for _name, (_res, _args) in _API.items():
+for _name, (_res, _args, _argnames) in _API.items():
     _f = getattr(_lib, _name)
     _f.restype = _res
     _f.argtypes = _args
