@@ -10,8 +10,8 @@
 //!   is known at a few μ nodes (e.g. Gauss–Legendre nodes on (0, 1]) and is
 //!   interpolated in μ by the polynomial through them (barycentric Lagrange
 //!   form). Since the interpolant is linear in the node intensities, the whole
-//!   disk sum collapses to weights a[p][s][k] = Σ_cells μ ΔA ℓ_k(μ_cell):
-//!   F[p] = Σ_s Σ_k a[p][s][k] I_s(μ_k). Its error against exact is measured in
+//!   disk sum collapses to weights `a[p][s][k] = Σ_cells μ ΔA ℓ_k(μ_cell)`:
+//!   `F[p] = Σ_s Σ_k a[p][s][k] I_s(μ_k)`. Its error against exact is measured in
 //!   tests/disk (≤ 1e-4 relative is the target).
 //!
 //! Special cases: cells with μ ≤ 0 are not visible; μ is clamped to ≤ 1.
@@ -212,7 +212,7 @@ fn add_lagrange(nodes: &[f64], bary: &[f64], mu: f64, scale: f64, acc: &mut [f64
 /// Disk weights of the node mode: `out[(p * nslice + s) * nnode + k]` =
 /// Σ over the visible cells of slice s at phase p of μ ΔA ℓ_k(μ), where ℓ_k
 /// is the Lagrange basis polynomial of node k. With intensities I_s(μ_k) at
-/// the nodes, F[p] = Σ_s Σ_k weight · I_s(μ_k) — for users with their own
+/// the nodes, `F[p] = Σ_s Σ_k weight · I_s(μ_k)` — for users with their own
 /// radiative transfer.
 ///
 /// ```

@@ -5,7 +5,7 @@ use crate::DiskGrid;
 /// Disk weights of the node mode: `out[nphase][nslice][nnode]`, the sum over
 /// the visible cells of each slice of μ ΔA ℓ_k(μ) (ℓ_k the Lagrange basis
 /// through the μ `nodes`, each in (0, 1], distinct, at most 64). With the
-/// intensities of slice s at the nodes, F(p) = Σ_s Σ_k w[p][s][k] I_s(μ_k).
+/// intensities of slice s at the nodes, `F(p) = Σ_s Σ_k w[p][s][k] I_s(μ_k)`.
 /// Grid `nlat` × `nlon` (`nslice` must divide `nlon`), phases in [0, 1).
 ///
 /// # Safety
