@@ -27,6 +27,14 @@
 // Patch version of the library.
 #define RESPECT_VERSION_PATCH 0
 
+
+
+// Smoothing flag of `respect_tp_madhu`: the raw three-layer profile.
+#define RESPECT_MADHU_RAW 0
+
+// Smoothing flag of `respect_tp_madhu`: Pyrat Bay's Gaussian smoothing.
+#define RESPECT_MADHU_SMOOTH 1
+
 // Status of a fallible entry point. Values are explicit and never reused.
 typedef enum {
   // Success: the outputs were written.
@@ -67,6 +75,63 @@ const char *respect_status_message(int32_t status);
 
 // The library version as a static, NUL-terminated string "MAJOR.MINOR.PATCH".
 const char *respect_version(void);
+
+// Guillot (2010) / Line et al. (2013) profile (see `respect::tp_guillot`):
+// `temp_out[i]` (K) at `pressure[i]` (bar, strictly increasing), `params` =
+// exactly 6 doubles `[log10 kappa', log10 gamma1, log10 gamma2, alpha, T_irr,
+// T_int]`, `gravity` = `nlayers` doubles in cm s^-2 or NULL for g = 1.
+//
+// # Safety
+// `pressure`, `temp_out` (and `gravity` unless NULL) point to `nlayers`
+// doubles, `params` to 6 doubles; NULL required pointers are reported.
+respect_status respect_tp_guillot(const double *pressure, size_t nlayers, const double *params, const double *gravity, double *temp_out);
+
+// Analytic Jacobian of the Guillot profile (see
+// `respect::tp_guillot_jacobian`): `jac[i*6 + j] = dT_i/dparams_j`
+// (`[nlayers][6]`, row-major); `temp_out` receives the profile unless NULL.
+// Domain error for T_irr = T_int = 0 (T = 0 is not differentiable).
+//
+// # Safety
+// As `respect_tp_guillot`; `jac` points to `6 * nlayers` doubles.
+respect_status respect_tp_guillot_jacobian(const double *pressure, size_t nlayers, const double *params, const double *gravity, double *temp_out, double *jac);
+
+// Madhusudhan & Seager (2009) profile (see `respect::tp_madhu`):
+// `temp_out[i]` (K) at `pressure[i]` (bar, strictly increasing), `params` =
+// exactly 6 doubles `[log10 p1, log10 p2, log10 p3 (bar), a1, a2, T0]`;
+// `smooth` = `RESPECT_MADHU_RAW` (0) or `RESPECT_MADHU_SMOOTH` (1, Pyrat
+// Bay's smoothing; needs nlayers >= 2), any other value is
+// `RESPECT_ERR_BAD_OPTION`. p1 > p3 is `RESPECT_ERR_DOMAIN`; a smoothing
+// kernel radius above `RESPECT_MAX_SMOOTH_RADIUS` (511 layers: sigma above
+// ~127.6 layers, a first grid step below ~0.0026 dex) is
+// `RESPECT_ERR_BAD_LENGTH`.
+//
+// # Safety
+// `pressure` and `temp_out` point to `nlayers` doubles, `params` to 6.
+respect_status respect_tp_madhu(const double *pressure, size_t nlayers, const double *params, int32_t smooth, double *temp_out);
+
+// Analytic Jacobian of the Madhu profile (see `respect::tp_madhu_jacobian`):
+// `jac[i*6 + j] = dT_i/dparams_j` (`[nlayers][6]`, row-major; smoothed
+// column by column when `smooth`); `temp_out` receives the profile unless
+// NULL.
+//
+// # Safety
+// As `respect_tp_madhu`; `jac` points to `6 * nlayers` doubles.
+respect_status respect_tp_madhu_jacobian(const double *pressure, size_t nlayers, const double *params, int32_t smooth, double *temp_out, double *jac);
+
+// Isothermal profile: `temp_out[i] = params[0]` (K, > 0) for the `nlayers`
+// levels of `pressure` (bar, validated like the other profiles). `params`
+// points to exactly 1 double.
+//
+// # Safety
+// `pressure` and `temp_out` point to `nlayers` doubles, `params` to 1.
+respect_status respect_tp_isothermal(const double *pressure, size_t nlayers, const double *params, double *temp_out);
+
+// Jacobian of the isothermal profile: `jac[i] = 1` (`[nlayers][1]`);
+// `temp_out` receives the profile unless NULL.
+//
+// # Safety
+// As `respect_tp_isothermal`; `jac` points to `nlayers` doubles.
+respect_status respect_tp_isothermal_jacobian(const double *pressure, size_t nlayers, const double *params, double *temp_out, double *jac);
 
 // Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
 // and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.

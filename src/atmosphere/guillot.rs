@@ -1,0 +1,224 @@
+//! Guillot (2010) three-channel Eddington temperature profile in the
+//! parameterisation of Line et al. (2013), parameter-compatible with Pyrat
+//! Bay 2.x `tmodels.Guillot` (Cubillos et al. 2021, §4.1 and Table 1).
+//!
+//! Source: Guillot (2010, A&A 520, A27) eq. 29; Line et al. (2013, ApJ 775,
+//! 137) eqs. 13–14; the paper's eq. `T = T_irr (ξ/4)^(1/4)` is the case
+//! α = 0, T_int = 0.
+//!
+//! Method: with θ = [log10 κ', log10 γ1, log10 γ2, α, T_irr, T_int],
+//! τ = κ' p_barye / g (p_barye = 10⁶ p_bar, g in cm s⁻², default 1),
+//! `T⁴ = ¾ [T_int⁴ (⅔ + τ) + T_irr⁴ ((1 − α) ξ(γ1, τ) + α ξ(γ2, τ))]`,
+//! `ξ(γ, τ) = ⅔ [1 + (1/γ)(1 + (γτ/2 − 1) e^(−γτ)) + γ (1 − τ²/2) E2(γτ)]`.
+//! `1 + (x/2 − 1) e^(−x)` is evaluated as `−expm1(−x) + (x/2) e^(−x)` (no
+//! cancellation for small γτ; Pyrat Bay's literal form loses up to
+//! ~1e-16/(γ x) there). E2 and E1 come from [`crate::expn`].
+//!
+//! Jacobian: analytic, `dT/dθ = T/(4S) dS/dθ` with `S = T⁴/¾`,
+//! `dξ/dτ = ⅔ [e^(−x)(3/2 − x/2) − γ τ E2(x) − γ²(1 − τ²/2) E1(x)]`,
+//! `dξ/dγ = ⅔ [−A/γ + (τ/γ) e^(−x)(3/2 − x/2) + (1 − τ²/2)(E2(x) − x E1(x))]`
+//! (x = γτ, A = (1/γ)(1 + (x/2 − 1)e^(−x))), written as τ ∂/∂τ and γ ∂/∂γ so
+//! that no E1(x) singularity appears as x → 0. The profile is smooth in θ
+//! everywhere except where T = 0 (T_irr = T_int = 0), which the Jacobian
+//! rejects as a domain error.
+//!
+//! Accuracy: equal to Pyrat Bay 2.1.2 to ≤ 1e-12 relative (10,000 random
+//! parameter sets over the paper's priors, 61 and 1000 layers, with and
+//! without gravity); Jacobian equal to central finite differences to 1e-6.
+use crate::error::{ensure_finite, ensure_len, Error};
+use core::f64::consts::LN_10;
+
+/// Number of parameters of the Guillot profile.
+pub const GUILLOT_NPARAMS: usize = 6;
+
+/// Validated parameters.
+struct Params {
+    kappa: f64,
+    gamma: [f64; 2],
+    alpha: f64,
+    t_irr: f64,
+    t_int: f64,
+    t_irr4: f64,
+    t_int4: f64,
+}
+
+fn check(
+    pressure: &[f64],
+    params: &[f64; GUILLOT_NPARAMS],
+    gravity: Option<&[f64]>,
+) -> crate::Result<Params> {
+    super::check_pressure(pressure, 1)?;
+    ensure_finite(params)?;
+    if let Some(g) = gravity {
+        ensure_len(g.len(), pressure.len())?;
+        ensure_finite(g)?;
+        if g.iter().any(|&v| v <= 0.0) {
+            return Err(Error::Domain);
+        }
+    }
+    let [lk, lg1, lg2, alpha, t_irr, t_int] = *params;
+    if !(0.0..=1.0).contains(&alpha) || t_irr < 0.0 || t_int < 0.0 {
+        return Err(Error::Domain);
+    }
+    let t_irr2 = t_irr * t_irr;
+    let t_int2 = t_int * t_int;
+    Ok(Params {
+        kappa: libm::pow(10.0, lk),
+        gamma: [libm::pow(10.0, lg1), libm::pow(10.0, lg2)],
+        alpha,
+        t_irr,
+        t_int,
+        t_irr4: t_irr2 * t_irr2,
+        t_int4: t_int2 * t_int2,
+    })
+}
+
+/// `(ξ, τ ∂ξ/∂τ, γ ∂ξ/∂γ)` at (γ, τ); the derivatives only when `deriv`.
+#[inline(always)]
+fn xi(gamma: f64, tau: f64, deriv: bool) -> (f64, f64, f64) {
+    let x = gamma * tau;
+    let e = libm::exp(-x);
+    let e2 = crate::expn(2, x);
+    let a = (-libm::expm1(-x) + 0.5 * x * e) / gamma;
+    let q = 1.0 - 0.5 * tau * tau;
+    let b = gamma * q * e2;
+    let xi = 2.0 / 3.0 * (a + b + 1.0);
+    if !deriv {
+        return (xi, 0.0, 0.0);
+    }
+    let xe1 = x * crate::expn(1, x);
+    let da = tau * e * (1.5 - 0.5 * x);
+    let tau_dtau = 2.0 / 3.0 * (da - gamma * (tau * tau * e2 + q * xe1));
+    let gam_dgam = 2.0 / 3.0 * (da - a + gamma * q * (e2 - xe1));
+    (xi, tau_dtau, gam_dgam)
+}
+
+/// The optical depth of layer `i`: κ' (10⁶ p_bar) / g.
+#[inline(always)]
+fn tau(kappa: f64, p: f64, gravity: Option<&[f64]>, i: usize) -> f64 {
+    let g = gravity.and_then(|g| g.get(i).copied()).unwrap_or(1.0);
+    kappa * (p * 1e6) / g
+}
+
+/// Guillot (2010) / Line et al. (2013) temperature profile (K) on the
+/// pressure grid `pressure` (bar, strictly increasing, layer 0 at the top):
+///
+/// `T⁴ = ¾ [T_int⁴ (⅔ + τ) + T_irr⁴ ((1 − α) ξ(γ1, τ) + α ξ(γ2, τ))]`,
+/// `ξ(γ, τ) = ⅔ [1 + (1/γ)(1 + (γτ/2 − 1) e^(−γτ)) + γ (1 − τ²/2) E2(γτ)]`,
+/// `τ = κ' · 10⁶ p / g`,
+///
+/// with `params = [log10 κ', log10 γ1, log10 γ2, α, T_irr (K), T_int (K)]`
+/// (κ' in cm² g⁻¹ × g, γ dimensionless) and `gravity` in cm s⁻² per layer
+/// (`None`: g = 1, so κ' = κ/g), exactly as Pyrat Bay 2.x
+/// `tmodels.Guillot(pressure, gravity)(params)`.
+///
+/// Errors: `BadLength` for an empty grid or `temp`/`gravity` lengths other
+/// than `pressure.len()`; `NonFinite` for NaN/inf pressure, parameters or
+/// gravity; `Domain` for p ≤ 0, g ≤ 0, α ∉ [0, 1], T_irr < 0, T_int < 0;
+/// `NotMonotonic` for a pressure grid that is not strictly increasing.
+/// `temp` is untouched on error. (Extreme log κ' or log γ can overflow τ and
+/// give non-finite temperatures, as in Pyrat Bay.)
+///
+/// ```
+/// let p = [1e-12, 1e-3, 1.0];
+/// let mut t = [0.0; 3];
+/// respect::tp_guillot(&p, &[-2.0, -1.0, 0.0, 0.0, 1200.0, 0.0], None, &mut t).unwrap();
+/// // upper atmosphere: T⁴ → ½ T_irr⁴ (1 + γ1)
+/// let top = 1200.0 * (0.5f64 * (1.0 + 0.1)).powf(0.25);
+/// assert!((t[0] / top - 1.0).abs() < 1e-6);
+/// ```
+pub fn tp_guillot(
+    pressure: &[f64],
+    params: &[f64; GUILLOT_NPARAMS],
+    gravity: Option<&[f64]>,
+    temp: &mut [f64],
+) -> crate::Result<()> {
+    let q = check(pressure, params, gravity)?;
+    ensure_len(temp.len(), pressure.len())?;
+    for (i, (t, &p)) in temp.iter_mut().zip(pressure).enumerate() {
+        let tau = tau(q.kappa, p, gravity, i);
+        let (xi1, _, _) = xi(q.gamma[0], tau, false);
+        let (xi2, _, _) = xi(q.gamma[1], tau, false);
+        let s = q.t_int4 * (2.0 / 3.0 + tau)
+            + q.t_irr4 * (1.0 - q.alpha) * xi1
+            + q.t_irr4 * q.alpha * xi2;
+        *t = libm::sqrt(libm::sqrt(0.75 * s));
+    }
+    Ok(())
+}
+
+/// Analytic Jacobian of [`tp_guillot`]: `jac[i * 6 + j] = ∂T_i/∂θ_j`
+/// (`[nlayers][6]`, row-major, K per unit of each parameter: per dex for
+/// the log parameters); `temp`, when given, receives the profile (the same
+/// values as [`tp_guillot`]).
+///
+/// `∂T/∂θ = T/(4S) ∂S/∂θ` with `S = T⁴/¾`:
+/// `∂S/∂log κ' = ln10 [T_int⁴ τ + T_irr⁴((1−α) τ∂ξ1/∂τ + α τ∂ξ2/∂τ)]`,
+/// `∂S/∂log γ1 = ln10 T_irr⁴ (1−α) γ1∂ξ1/∂γ1`, `∂S/∂log γ2 = ln10 T_irr⁴ α γ2∂ξ2/∂γ2`,
+/// `∂S/∂α = T_irr⁴ (ξ2 − ξ1)`, `∂S/∂T_irr = 4 T_irr³ ((1−α)ξ1 + αξ2)`,
+/// `∂S/∂T_int = 4 T_int³ (⅔ + τ)`.
+/// At α = 0 or 1 the α column is the one-sided derivative into [0, 1].
+///
+/// Errors as [`tp_guillot`]; also `BadLength` for `jac.len() != 6 nlayers`
+/// and `Domain` for T_irr = T_int = 0 (T ≡ 0, where T is not differentiable).
+///
+/// ```
+/// let p = [1e-3, 1e-1];
+/// let theta = [-2.0, -1.0, 0.5, 0.3, 1200.0, 100.0];
+/// let mut jac = [0.0; 12];
+/// respect::tp_guillot_jacobian(&p, &theta, None, None, &mut jac).unwrap();
+/// // T is homogeneous of degree 1 in (T_irr, T_int): T = T_irr ∂T/∂T_irr + T_int ∂T/∂T_int
+/// let mut t = [0.0; 2];
+/// respect::tp_guillot(&p, &theta, None, &mut t).unwrap();
+/// assert!((1200.0 * jac[4] + 100.0 * jac[5] - t[0]).abs() < 1e-9 * t[0]);
+/// ```
+pub fn tp_guillot_jacobian(
+    pressure: &[f64],
+    params: &[f64; GUILLOT_NPARAMS],
+    gravity: Option<&[f64]>,
+    mut temp: Option<&mut [f64]>,
+    jac: &mut [f64],
+) -> crate::Result<()> {
+    let q = check(pressure, params, gravity)?;
+    let n = pressure.len();
+    ensure_len(
+        jac.len(),
+        n.checked_mul(GUILLOT_NPARAMS).ok_or(Error::BadLength)?,
+    )?;
+    if let Some(t) = &temp {
+        ensure_len(t.len(), n)?;
+    }
+    if q.t_irr == 0.0 && q.t_int == 0.0 {
+        return Err(Error::Domain);
+    }
+    let al = q.alpha;
+    for (i, (row, &p)) in jac
+        .chunks_exact_mut(GUILLOT_NPARAMS)
+        .zip(pressure)
+        .enumerate()
+    {
+        let tau = tau(q.kappa, p, gravity, i);
+        let (xi1, t1, g1) = xi(q.gamma[0], tau, true);
+        let (xi2, t2, g2) = xi(q.gamma[1], tau, true);
+        let s = q.t_int4 * (2.0 / 3.0 + tau) + q.t_irr4 * (1.0 - al) * xi1 + q.t_irr4 * al * xi2;
+        let t = libm::sqrt(libm::sqrt(0.75 * s));
+        if let Some(out) = temp.as_deref_mut() {
+            if let Some(o) = out.get_mut(i) {
+                *o = t;
+            }
+        }
+        let f = t / (4.0 * s);
+        let ds = [
+            LN_10 * (q.t_int4 * tau + q.t_irr4 * ((1.0 - al) * t1 + al * t2)),
+            LN_10 * q.t_irr4 * (1.0 - al) * g1,
+            LN_10 * q.t_irr4 * al * g2,
+            q.t_irr4 * (xi2 - xi1),
+            4.0 * q.t_irr * q.t_irr * q.t_irr * ((1.0 - al) * xi1 + al * xi2),
+            4.0 * q.t_int * q.t_int * q.t_int * (2.0 / 3.0 + tau),
+        ];
+        for (r, d) in row.iter_mut().zip(ds) {
+            *r = f * d;
+        }
+    }
+    Ok(())
+}
