@@ -115,11 +115,53 @@ pub fn gaussian_smooth(values: &mut [f64], sigma: f64) -> crate::Result<()> {
     Ok(())
 }
 
+/// Ring capacity (rows) of the all-columns-at-once path of [`smooth_rows`].
+const ROW_RING: usize = 64;
+
+/// Smooths the 6 columns of the row-major `[n][6]` array `data` together
+/// (independent accumulators per row: 6 dependency chains instead of one).
+/// Needs `r < ROW_RING`; the same arithmetic, per column, as `smooth_strided`.
+fn smooth_rows6(data: &mut [f64], n: usize, w: &[f64], r: usize) {
+    const C: usize = 6;
+    let mut ring = [[0.0f64; C]; ROW_RING];
+    let mask = ROW_RING - 1;
+    let row = |d: &[f64], i: usize| -> [f64; C] {
+        let mut x = [0.0; C];
+        if let Some(s) = d.get(i * C..i * C + C) {
+            x.copy_from_slice(s);
+        }
+        x
+    };
+    let first = row(data, 0);
+    let last = row(data, n - 1);
+    for i in 0..n {
+        let xi = row(data, i);
+        ring[i & mask] = xi;
+        let w0 = w.first().copied().unwrap_or(0.0);
+        let mut acc = xi.map(|x| x * w0);
+        for k in (1..=r).rev() {
+            let wk = w.get(k).copied().unwrap_or(0.0);
+            let lo = if k > i { first } else { ring[(i - k) & mask] };
+            let hi = if i + k >= n { last } else { row(data, i + k) };
+            for c in 0..C {
+                acc[c] += (lo[c] + hi[c]) * wk;
+            }
+        }
+        if let Some(d) = data.get_mut(i * C..i * C + C) {
+            d.copy_from_slice(&acc);
+        }
+    }
+}
+
 /// Smooths each of the `stride` columns of the row-major `[n][stride]`
 /// array `data` (validated by the caller; `r = smoothing_radius(sigma)`).
 pub(crate) fn smooth_columns(data: &mut [f64], n: usize, stride: usize, sigma: f64, r: usize) {
     let mut w = [0.0f64; RING];
     weights(sigma, r, &mut w);
+    if stride == 6 && r < ROW_RING {
+        smooth_rows6(data, n, &w, r);
+        return;
+    }
     for col in 0..stride {
         smooth_strided(data, n, stride, col, &w, r);
     }

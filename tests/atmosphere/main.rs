@@ -780,3 +780,28 @@ fn madhu_conventions() {
         "continuity: T3 = T1 when p1 = p3"
     );
 }
+
+/// The smoothed Jacobian is the raw Jacobian smoothed column by column,
+/// through both internal paths (all columns at once for radius < 64, one
+/// column at a time above: 1000 layers have radius 132).
+#[test]
+fn smoothed_jacobian_is_the_smoothed_raw_jacobian() {
+    let mut rng = Rng(5);
+    for n in [61, 1000] {
+        let p = grid(n);
+        let sigma = madhu_smoothing_sigma(&p).unwrap();
+        for _ in 0..5 {
+            let theta = madhu_prior(&mut rng);
+            let (mut raw, mut sm) = (vec![0.0; 6 * n], vec![0.0; 6 * n]);
+            tp_madhu_jacobian(&p, &theta, false, None, &mut raw).unwrap();
+            tp_madhu_jacobian(&p, &theta, true, None, &mut sm).unwrap();
+            for j in 0..6 {
+                let mut col: Vec<f64> = (0..n).map(|i| raw[i * 6 + j]).collect();
+                gaussian_smooth(&mut col, sigma).unwrap();
+                for i in 0..n {
+                    assert_eq!(sm[i * 6 + j], col[i], "n {n} layer {i} param {j}");
+                }
+            }
+        }
+    }
+}
