@@ -12,7 +12,8 @@
 //! `ξ(γ, τ) = ⅔ [1 + (1/γ)(1 + (γτ/2 − 1) e^(−γτ)) + γ (1 − τ²/2) E2(γτ)]`.
 //! `1 + (x/2 − 1) e^(−x)` is evaluated as `−expm1(−x) + (x/2) e^(−x)` (no
 //! cancellation for small γτ; Pyrat Bay's literal form loses up to
-//! ~1e-16/(γ x) there). E2 and E1 come from [`crate::expn`].
+//! ~1e-16/(γ x) there). E2 and E1 come from [`crate::expn`]; E2 is skipped
+//! where its term is provably below 2^-60 of ξ (E2(x) < e^(−x)/x).
 //!
 //! Jacobian: analytic, `dT/dθ = T/(4S) dS/dθ` with `S = T⁴/¾`,
 //! `dξ/dτ = ⅔ [e^(−x)(3/2 − x/2) − γ τ E2(x) − γ²(1 − τ²/2) E1(x)]`,
@@ -78,10 +79,17 @@ fn check(
 fn xi(gamma: f64, tau: f64, deriv: bool) -> (f64, f64, f64) {
     let x = gamma * tau;
     let e = libm::exp(-x);
-    let e2 = crate::expn(2, x);
     let a = (-libm::expm1(-x) + 0.5 * x * e) / gamma;
     let q = 1.0 - 0.5 * tau * tau;
-    let b = gamma * q * e2;
+    // E2(x) < e^(−x)/x: when γ|q| e^(−x)/x < 2^-60 (1 + a) the E2 term is
+    // below 1e-18 of ξ and is not evaluated (deep layers, γτ ≳ 40).
+    let negligible = gamma * q.abs() * e < 8.7e-19 * x * (1.0 + a);
+    let e2 = if negligible && !deriv {
+        0.0
+    } else {
+        crate::expn(2, x)
+    };
+    let b = if negligible { 0.0 } else { gamma * q * e2 };
     let xi = 2.0 / 3.0 * (a + b + 1.0);
     if !deriv {
         return (xi, 0.0, 0.0);
