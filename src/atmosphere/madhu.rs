@@ -169,12 +169,12 @@ impl Params {
 
 /// Madhusudhan & Seager (2009) temperature profile (K) on `pressure` (bar,
 /// strictly increasing, layer 0 at the top), with `params = [log10 p1,
-/// log10 p2, log10 p3 (bar), a1, a2, T0 (K)]`, L = log10 p, L0 = log10 p[0],
+/// log10 p2, log10 p3 (bar), a1, a2, T0 (K)]`, L = log10 p, `L0 = log10 p[0]`,
 /// c = log10 e:
 ///
 /// `T = T0 + ((L − L0)/(a1 c))²` for L < L1, `T2 + ((L − L2)/(a2 c))²` for
 /// L1 ≤ L < L3, `T3` for L ≥ L3, with T2, T3 from continuity; then, when
-/// `smooth`, the Gaussian smoothing of Pyrat Bay 2.x (σ = 0.33/(L[1] − L[0])
+/// `smooth`, the Gaussian smoothing of Pyrat Bay 2.x (`σ = 0.33/(L[1] − L[0])`
 /// layers, truncated at 4σ, nearest edge; see [`crate::gaussian_smooth`]).
 /// `smooth = true` equals Pyrat Bay 2.x `tmodels.Madhu(pressure)(params)`.
 ///

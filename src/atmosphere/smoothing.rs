@@ -99,10 +99,11 @@ fn smooth_strided(data: &mut [f64], n: usize, stride: usize, offset: usize, w: &
 /// σ ≤ 0. `values` is untouched on error.
 ///
 /// ```
-/// let mut x = [0.0, 0.0, 1.0, 0.0, 0.0];
-/// respect::gaussian_smooth(&mut x, 1.0).unwrap();
+/// let mut x = [0.0; 11];
+/// x[5] = 1.0;
+/// respect::gaussian_smooth(&mut x, 1.0).unwrap(); // radius 4
 /// assert!((x.iter().sum::<f64>() - 1.0).abs() < 1e-15);
-/// assert!(x[2] > x[1] && x[1] > x[0]);
+/// assert!(x[5] > x[4] && x[4] > x[3] && x[0] == 0.0);
 /// ```
 pub fn gaussian_smooth(values: &mut [f64], sigma: f64) -> crate::Result<()> {
     if values.is_empty() {

@@ -195,7 +195,7 @@ fn guillot_vs_mpmath() {
             t
         })
         .collect();
-    common::write_table(&dir.join("pressure.txt"), &[p.clone()]);
+    common::write_table(&dir.join("pressure.txt"), std::slice::from_ref(&p));
     common::write_table(
         &dir.join("params.txt"),
         &sets.iter().map(|t| t.to_vec()).collect::<Vec<_>>(),
@@ -315,7 +315,7 @@ fn published_wasp43b_profiles() {
     // What Pyrat Bay itself gives on the same printed parameters.
     if let Some(py) = common::pyratbay_python() {
         let d = scratch_dir("published");
-        common::write_table(&d.join("pressure.txt"), &[p.clone()]);
+        common::write_table(&d.join("pressure.txt"), std::slice::from_ref(&p));
         common::write_table(&d.join("params.txt"), &all_params);
         common::run_python(&py, &script(), &["published", d.to_str().unwrap()]);
         let pb = common::read_table(&d.join("pyratbay.txt"));
@@ -666,7 +666,7 @@ fn bad_input() {
         );
     }
     let zero = with(4, 0.0, with(5, 0.0, good_g));
-    assert!(tp_guillot(&p, &zero, None, &mut vec![0.0; 10]).is_ok());
+    assert!(tp_guillot(&p, &zero, None, &mut [0.0; 10]).is_ok());
     assert_eq!(
         tp_guillot_jacobian(&p, &zero, None, None, &mut j),
         Err(Error::Domain)
