@@ -101,8 +101,8 @@ respect_status respect_tp_guillot_jacobian(const double *pressure, size_t nlayer
 // `smooth` = `RESPECT_MADHU_RAW` (0) or `RESPECT_MADHU_SMOOTH` (1, Pyrat
 // Bay's smoothing; needs nlayers >= 2), any other value is
 // `RESPECT_ERR_BAD_OPTION`. p1 > p3 is `RESPECT_ERR_DOMAIN`; a smoothing
-// kernel radius above `RESPECT_MAX_SMOOTH_RADIUS` (511 layers: sigma above
-// ~127.6 layers, a first grid step below ~0.0026 dex) is
+// kernel radius above `RESPECT_MAX_SMOOTH_RADIUS` (511 layers: sigma of
+// 127.875 layers or more, a first grid step of 0.00258 dex or less) is
 // `RESPECT_ERR_BAD_LENGTH`.
 //
 // # Safety

@@ -6,8 +6,9 @@
 //! Method: weights `w_k = exp(−k²/(2σ²)) / Σ_j exp(−j²/(2σ²))` for
 //! `|k| ≤ r = ⌊4σ + 0.5⌋` (scipy's radius), `y_i = w_0 x_i + Σ_{k=1}^{r}
 //! w_k (x_{i−k} + x_{i+k})` summed from k = r down to 1, indices clamped to
-//! `[0, n−1]` (scipy's `NI_Correlate1D` order for symmetric kernels). In place: the `r` already overwritten
-//! inputs are kept in a ring buffer on the stack, so the kernel radius is
+//! `[0, n−1]` (scipy's `NI_Correlate1D` order for symmetric kernels).
+//! In place: the `r` already overwritten inputs are kept in a ring buffer
+//! on the stack, so the kernel radius is
 //! bounded by [`MAX_SMOOTH_RADIUS`]; beyond it the call returns
 //! `Error::BadLength` (the grid is too fine for the bounded buffer).
 //!
@@ -16,9 +17,10 @@
 use crate::error::Error;
 
 /// Largest Gaussian kernel radius (in samples) the in-place smoothing
-/// supports: σ ≤ 127.6 samples, i.e. for Pyrat Bay's Madhu smoothing a first
-/// grid step ≥ 0.0026 dex (e.g. 10 decades in up to ~3,800 layers). The
-/// stack cost is `2 × 8 × (MAX_SMOOTH_RADIUS + 1)` bytes (8 KiB).
+/// supports: σ < 127.875 samples, i.e. for Pyrat Bay's Madhu smoothing a
+/// first grid step > 0.00258 dex (e.g. 10 decades in up to ~3,870 layers).
+/// The stack cost is `2 × 8 × (MAX_SMOOTH_RADIUS + 1)` bytes (8 KiB), plus
+/// 3 KiB for the 6-column Jacobian path.
 pub const MAX_SMOOTH_RADIUS: usize = 511;
 const RING: usize = MAX_SMOOTH_RADIUS + 1; // power of two
 
