@@ -20,7 +20,10 @@
 //!
 //! Special cases: p1 > p3 is a domain error (Pyrat Bay silently returns a
 //! profile of zeros: the layers would overlap and T3 would not be the
-//! deep-layer temperature); a1, a2 ≤ 0 or T0 ≤ 0 are domain errors.
+//! deep-layer temperature); a1, a2 ≤ 0 or T0 ≤ 0 are domain errors. The
+//! profile itself is not checked: parameters inside the paper's prior can
+//! give T ≤ 0 in layers 2–3 (T2 = T1 − ((L1 − L2)/(a2 c))² ≪ 0 for small a2;
+//! ~6% of prior draws on 1e-8..100 bar), which Pyrat Bay also returns.
 //!
 //! Jacobian: analytic on the raw profile; the smoothed Jacobian is the raw
 //! Jacobian smoothed column by column (smoothing is linear). T is continuous

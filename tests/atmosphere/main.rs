@@ -156,17 +156,37 @@ fn pyratbay_parity() {
         for (tag, smooth) in [("smooth", true), ("raw", false)] {
             let want = read_bin(&dir.join(format!("madhu_{n}_{tag}.bin")));
             assert_eq!(want.len(), nsets * n);
-            let mut max = 0.0f64;
+            // A smoothed value is a sum Σ w_k T_k; where the prior's raw
+            // profile turns negative (T2 ≪ 0 for small a2) the sum cancels
+            // and its rounding error is relative to Σ w_k |T_k| (its
+            // condition), not to the result. Plain relative difference is
+            // asserted for profiles with T > 0 everywhere (every physical
+            // profile), the conditioned one for the others.
+            let (mut max, mut max_cond, mut cancelling) = (0.0f64, 0.0f64, 0usize);
+            let mut abs_raw = vec![0.0; n];
             for (theta, w) in mp.iter().zip(want.chunks_exact(n)) {
                 tp_madhu(&p, theta, smooth, &mut t).unwrap();
-                for (&a, &b) in t.iter().zip(w) {
-                    max = max.max(common::rel(a, b));
+                tp_madhu(&p, theta, false, &mut abs_raw).unwrap();
+                let one_sign = abs_raw.iter().all(|&x| x > 0.0);
+                abs_raw.iter_mut().for_each(|x| *x = x.abs());
+                if smooth {
+                    gaussian_smooth(&mut abs_raw, madhu_smoothing_sigma(&p).unwrap()).unwrap();
                 }
+                for ((&a, &b), &c) in t.iter().zip(w).zip(&abs_raw) {
+                    if one_sign {
+                        max = max.max(common::rel(a, b));
+                    } else {
+                        max_cond = max_cond.max((a - b).abs() / c);
+                    }
+                }
+                cancelling += usize::from(!one_sign);
             }
             eprintln!(
-                "Madhu {n} layers, {tag}: max rel diff vs Pyrat Bay = {max:.3e} ({nsets} sets)"
+                "Madhu {n} layers, {tag}: max rel diff vs Pyrat Bay = {max:.3e} ({} sets with T > 0); \
+                 {max_cond:.3e} relative to Σ w|T| ({cancelling} sets with T ≤ 0 somewhere)",
+                nsets - cancelling
             );
-            worst = worst.max(max);
+            worst = worst.max(max).max(max_cond);
         }
     }
     eprintln!("respect side: {:.1} s", clock.elapsed().as_secs_f64());
