@@ -22,6 +22,11 @@ fn bench(c: &mut Criterion) {
     grp.bench_function("guillot", |b| {
         b.iter(|| respect::tp_guillot(black_box(&p), black_box(&GUILLOT), None, &mut t).unwrap())
     });
+    let mut alpha0 = GUILLOT;
+    alpha0[3] = 0.0;
+    grp.bench_function("guillot_alpha0", |b| {
+        b.iter(|| respect::tp_guillot(black_box(&p), black_box(&alpha0), None, &mut t).unwrap())
+    });
     grp.bench_function("guillot_gravity", |b| {
         b.iter(|| {
             respect::tp_guillot(black_box(&p), black_box(&GUILLOT), Some(&g), &mut t).unwrap()

@@ -145,8 +145,22 @@ pub fn tp_guillot(
     ensure_len(temp.len(), pressure.len())?;
     for (i, (t, &p)) in temp.iter_mut().zip(pressure).enumerate() {
         let tau = tau(q.kappa, p, gravity, i);
-        let (xi1, _, _) = xi(q.gamma[0], tau, false);
-        let (xi2, _, _) = xi(q.gamma[1], tau, false);
+        // A stream of zero weight is not evaluated (α = 0: the paper's
+        // three-parameter form; α = 1), nor twice when γ1 = γ2: the same
+        // value as evaluating it, since its ξ is finite.
+        let (g1, g2) = (q.gamma[0], q.gamma[1]);
+        let xi1 = if q.alpha < 1.0 {
+            xi(g1, tau, false).0
+        } else {
+            0.0
+        };
+        let xi2 = if q.alpha == 0.0 {
+            0.0
+        } else if g2 == g1 && q.alpha < 1.0 {
+            xi1
+        } else {
+            xi(g2, tau, false).0
+        };
         let s = q.t_int4 * (2.0 / 3.0 + tau)
             + q.t_irr4 * (1.0 - q.alpha) * xi1
             + q.t_irr4 * q.alpha * xi2;

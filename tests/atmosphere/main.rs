@@ -825,3 +825,23 @@ fn smoothed_jacobian_is_the_smoothed_raw_jacobian() {
         }
     }
 }
+
+/// The profile skips a zero-weight stream (α = 0 or 1) and reuses ξ when
+/// γ1 = γ2: the values are those of the full evaluation (the Jacobian's).
+#[test]
+fn guillot_shortcuts_change_nothing() {
+    let p = grid(61);
+    let mut rng = Rng(3);
+    for k in 0..60 {
+        let mut theta = guillot_prior(&mut rng);
+        match k % 3 {
+            0 => theta[3] = 0.0,
+            1 => theta[3] = 1.0,
+            _ => theta[2] = theta[1],
+        }
+        let (mut t, mut tj, mut j) = (vec![0.0; 61], vec![0.0; 61], vec![0.0; 366]);
+        tp_guillot(&p, &theta, None, &mut t).unwrap();
+        tp_guillot_jacobian(&p, &theta, None, Some(&mut tj), &mut j).unwrap();
+        assert_eq!(t, tj, "{theta:?}");
+    }
+}
