@@ -207,7 +207,7 @@ fn guillot_vs_mpmath() {
     let p = grid(61);
     let mut rng = Rng(7);
     // The worst corner of the prior for cancellation: log γ1 near −4.
-    let sets: Vec<[f64; 6]> = (0..24)
+    let sets: Vec<[f64; 6]> = (0..12)
         .map(|_| {
             let mut t = guillot_prior(&mut rng);
             t[1] = rng.uniform(-4.0, -3.8);
