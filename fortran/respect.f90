@@ -16,6 +16,8 @@ module respect
   integer(c_int), parameter, public :: RESPECT_VERSION_MAJOR = 0
   integer(c_int), parameter, public :: RESPECT_VERSION_MINOR = 1
   integer(c_int), parameter, public :: RESPECT_VERSION_PATCH = 0
+  integer(c_int), parameter, public :: RESPECT_MADHU_RAW = 0
+  integer(c_int), parameter, public :: RESPECT_MADHU_SMOOTH = 1
   integer(c_int), parameter, public :: RESPECT_CRITERION_BIC = 0
   integer(c_int), parameter, public :: RESPECT_CRITERION_AIC = 1
   integer(c_int), parameter, public :: RESPECT_OK = 0
@@ -35,6 +37,12 @@ module respect
   public :: respect_message
   public :: respect_status_message
   public :: respect_version
+  public :: respect_tp_guillot
+  public :: respect_tp_guillot_jacobian
+  public :: respect_tp_madhu
+  public :: respect_tp_madhu_jacobian
+  public :: respect_tp_isothermal
+  public :: respect_tp_isothermal_jacobian
   public :: respect_disk_weights
   public :: respect_disk_flux_nodes
   public :: respect_phase_curve
@@ -72,6 +80,118 @@ module respect
       import :: c_ptr
       type(c_ptr) :: res
     end function respect_version
+
+    ! Guillot (2010) / Line et al. (2013) profile (see `respect::tp_guillot`):
+    ! `temp_out[i]` (K) at `pressure[i]` (bar, strictly increasing), `params` =
+    ! exactly 6 doubles `[log10 kappa', log10 gamma1, log10 gamma2, alpha, T_irr,
+    ! T_int]`, `gravity` = `nlayers` doubles in cm s^-2 or NULL for g = 1.
+    !
+    ! # Safety
+    ! `pressure`, `temp_out` (and `gravity` unless NULL) point to `nlayers`
+    ! doubles, `params` to 6 doubles; NULL required pointers are reported.
+    function respect_tp_guillot(pressure, nlayers, params, gravity, temp_out) bind(C, &
+        name="respect_tp_guillot") result(res)
+      import :: c_double, c_int, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(in) :: params(*)
+      real(c_double), intent(in) :: gravity(*)
+      real(c_double), intent(inout) :: temp_out(*)
+      integer(c_int) :: res
+    end function respect_tp_guillot
+
+    ! Analytic Jacobian of the Guillot profile (see
+    ! `respect::tp_guillot_jacobian`): `jac[i*6 + j] = dT_i/dparams_j`
+    ! (`[nlayers][6]`, row-major); `temp_out` receives the profile unless NULL.
+    ! Domain error for T_irr = T_int = 0 (T = 0 is not differentiable).
+    !
+    ! # Safety
+    ! As `respect_tp_guillot`; `jac` points to `6 * nlayers` doubles.
+    function respect_tp_guillot_jacobian(pressure, nlayers, params, gravity, temp_out, &
+        jac) bind(C, name="respect_tp_guillot_jacobian") result(res)
+      import :: c_double, c_int, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(in) :: params(*)
+      real(c_double), intent(in) :: gravity(*)
+      real(c_double), intent(inout) :: temp_out(*)
+      real(c_double), intent(inout) :: jac(*)
+      integer(c_int) :: res
+    end function respect_tp_guillot_jacobian
+
+    ! Madhusudhan & Seager (2009) profile (see `respect::tp_madhu`):
+    ! `temp_out[i]` (K) at `pressure[i]` (bar, strictly increasing), `params` =
+    ! exactly 6 doubles `[log10 p1, log10 p2, log10 p3 (bar), a1, a2, T0]`;
+    ! `smooth` = `RESPECT_MADHU_RAW` (0) or `RESPECT_MADHU_SMOOTH` (1, Pyrat
+    ! Bay's smoothing; needs nlayers >= 2), any other value is
+    ! `RESPECT_ERR_BAD_OPTION`. p1 > p3 is `RESPECT_ERR_DOMAIN`; a smoothing
+    ! kernel radius above `RESPECT_MAX_SMOOTH_RADIUS` (511 layers: sigma of
+    ! 127.875 layers or more, a first grid step of 0.00258 dex or less) is
+    ! `RESPECT_ERR_BAD_LENGTH`.
+    !
+    ! # Safety
+    ! `pressure` and `temp_out` point to `nlayers` doubles, `params` to 6.
+    function respect_tp_madhu(pressure, nlayers, params, smooth, temp_out) bind(C, &
+        name="respect_tp_madhu") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(in) :: params(*)
+      integer(c_int32_t), value :: smooth
+      real(c_double), intent(inout) :: temp_out(*)
+      integer(c_int) :: res
+    end function respect_tp_madhu
+
+    ! Analytic Jacobian of the Madhu profile (see `respect::tp_madhu_jacobian`):
+    ! `jac[i*6 + j] = dT_i/dparams_j` (`[nlayers][6]`, row-major; smoothed
+    ! column by column when `smooth`); `temp_out` receives the profile unless
+    ! NULL.
+    !
+    ! # Safety
+    ! As `respect_tp_madhu`; `jac` points to `6 * nlayers` doubles.
+    function respect_tp_madhu_jacobian(pressure, nlayers, params, smooth, temp_out, &
+        jac) bind(C, name="respect_tp_madhu_jacobian") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(in) :: params(*)
+      integer(c_int32_t), value :: smooth
+      real(c_double), intent(inout) :: temp_out(*)
+      real(c_double), intent(inout) :: jac(*)
+      integer(c_int) :: res
+    end function respect_tp_madhu_jacobian
+
+    ! Isothermal profile: `temp_out[i] = params[0]` (K, > 0) for the `nlayers`
+    ! levels of `pressure` (bar, validated like the other profiles). `params`
+    ! points to exactly 1 double.
+    !
+    ! # Safety
+    ! `pressure` and `temp_out` point to `nlayers` doubles, `params` to 1.
+    function respect_tp_isothermal(pressure, nlayers, params, temp_out) bind(C, &
+        name="respect_tp_isothermal") result(res)
+      import :: c_double, c_int, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(in) :: params(*)
+      real(c_double), intent(inout) :: temp_out(*)
+      integer(c_int) :: res
+    end function respect_tp_isothermal
+
+    ! Jacobian of the isothermal profile: `jac[i] = 1` (`[nlayers][1]`);
+    ! `temp_out` receives the profile unless NULL.
+    !
+    ! # Safety
+    ! As `respect_tp_isothermal`; `jac` points to `nlayers` doubles.
+    function respect_tp_isothermal_jacobian(pressure, nlayers, params, temp_out, jac) bind(C, &
+        name="respect_tp_isothermal_jacobian") result(res)
+      import :: c_double, c_int, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(in) :: params(*)
+      real(c_double), intent(inout) :: temp_out(*)
+      real(c_double), intent(inout) :: jac(*)
+      integer(c_int) :: res
+    end function respect_tp_isothermal_jacobian
 
     ! Disk weights of the node mode: `out[nphase][nslice][nnode]`, the sum over
     ! the visible cells of each slice of μ ΔA ℓ_k(μ) (ℓ_k the Lagrange basis

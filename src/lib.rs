@@ -33,7 +33,6 @@ pub mod special;
 #[allow(unsafe_code)]
 pub mod ffi;
 
-#[allow(unused_imports)] // filled by later issues
 pub use atmosphere::*;
 pub use disk::*;
 #[allow(unused_imports)] // filled by later issues

@@ -24,7 +24,6 @@ mod fourier;
 mod radiation;
 mod special;
 
-#[allow(unused_imports)] // filled by later issues
 pub use atmosphere::*;
 pub use disk::*;
 #[allow(unused_imports)] // filled by later issues
