@@ -1,0 +1,180 @@
+//! Optical depth of a plane-parallel column, cumulated by the trapezoid rule
+//! from the top layer `itop` (paper §4.1; Pyrat Bay 2.x
+//! `_trapezoid.plane_parallel_optical_depth`, reproduced in behaviour).
+//!
+//! Method: τ[itop] = 0 and
+//! τ[k] = τ[k−1] + ½ (e[k−1] + e[k]) (z[k−1] − z[k])   (extinction e, altitude z), or
+//! τ[k] = τ[k−1] + ½ (κ[k−1]/g[k−1] + κ[k]/g[k]) (p[k] − p[k−1])   (mass opacity κ).
+//! `ideep[w]` is the first layer k > itop with τ[k][w] ≥ τ_max (as Pyrat Bay:
+//! the test starts below itop and is inclusive), else nlayers − 1.
+//! Special cases and differences from Pyrat Bay (documented, tested):
+//! - rows above `itop` are set to 0 (as Pyrat Bay);
+//! - rows below `ideep[w]` hold the continued cumulative sum (Pyrat Bay leaves
+//!   them as they were, zeros in its own use); every row is therefore defined
+//!   and monotone, and no kernel of this module reads them;
+//! - `itop = nlayers − 1` gives ideep = nlayers − 1 (Pyrat Bay reports nlayers).
+//!
+//! Accuracy: equal to Pyrat Bay 2.1.2 to 1e-14 relative at and above ideep,
+//! ideep identical (tests/emission, live parity).
+use crate::error::{ensure_finite, ensure_len, Error};
+use crate::Result;
+
+/// Barye per bar.
+const BARYE_PER_BAR: f64 = 1.0e6;
+
+fn check_common(nlayers: usize, nwave: usize, itop: usize, tau_max: f64, ideep: &[i32]) -> Result<()> {
+    if nwave == 0 || nlayers == 0 {
+        return Err(Error::BadLength);
+    }
+    ensure_len(ideep.len(), nwave)?;
+    if nlayers > i32::MAX as usize {
+        return Err(Error::BadLength);
+    }
+    if tau_max.is_nan() {
+        return Err(Error::NonFinite);
+    }
+    if itop >= nlayers || tau_max < 0.0 {
+        return Err(Error::Domain);
+    }
+    Ok(())
+}
+
+/// Cumulates `tau` and `ideep` once the per-layer increments are known; `inc(k, row)`
+/// writes the increment between layers k − 1 and k into `row`.
+fn cumulate(
+    tau: &mut [f64],
+    nwave: usize,
+    itop: usize,
+    tau_max: f64,
+    ideep: &mut [i32],
+    inc: impl Fn(usize, &mut [f64], &[f64]),
+) {
+    let nlayers = tau.len() / nwave;
+    let last = (nlayers - 1) as i32;
+    for v in tau[..(itop + 1) * nwave].iter_mut() {
+        *v = 0.0;
+    }
+    for d in ideep.iter_mut() {
+        *d = last;
+    }
+    for k in itop + 1..nlayers {
+        let (above, below) = tau.split_at_mut(k * nwave);
+        let prev = &above[(k - 1) * nwave..];
+        let row = &mut below[..nwave];
+        inc(k, row, prev);
+        let kk = k as i32;
+        for (t, d) in row.iter().zip(ideep.iter_mut()) {
+            // first crossing only: ideep is still nlayers - 1 before it
+            if *t >= tau_max && *d == last {
+                *d = kk;
+            }
+        }
+    }
+}
+
+/// Optical depth from extinction `extinction` (cm⁻¹, `[nlayers][nwave]`) over
+/// altitude `altitude` (cm, strictly decreasing with layer index), trapezoid-
+/// cumulated from layer `itop` (τ = 0 there):
+/// τ[k] = τ[k−1] + ½ (e[k−1] + e[k]) (z[k−1] − z[k]).
+///
+/// Writes `tau` (`[nlayers][nwave]`, unitless) and `ideep` (`nwave`): the first
+/// layer k > itop with τ[k] ≥ `tau_max`, else nlayers − 1 (Pyrat Bay 2.x
+/// semantics; `tau_max = +inf` disables the cut).
+///
+/// Errors: `BadLength` (empty or inconsistent lengths), `NonFinite` (NaN/inf in
+/// extinction or altitude, NaN tau_max), `Domain` (itop ≥ nlayers, negative
+/// extinction, tau_max < 0), `NotMonotonic` (altitude not strictly decreasing).
+/// Outputs untouched on error.
+///
+/// ```
+/// let ext = [1.0, 2.0, 1.0, 2.0, 1.0, 2.0];
+/// let z = [2.0, 1.0, 0.0];
+/// let (mut tau, mut ideep) = ([0.0; 6], [0i32; 2]);
+/// respect::optical_depth(&ext, &z, 2, 0, 1.5, &mut tau, &mut ideep).unwrap();
+/// assert_eq!(tau, [0.0, 0.0, 1.0, 2.0, 2.0, 4.0]);
+/// assert_eq!(ideep, [2, 1]);
+/// ```
+pub fn optical_depth(
+    extinction: &[f64],
+    altitude: &[f64],
+    nwave: usize,
+    itop: usize,
+    tau_max: f64,
+    tau: &mut [f64],
+    ideep: &mut [i32],
+) -> Result<()> {
+    let nlayers = altitude.len();
+    check_common(nlayers, nwave, itop, tau_max, ideep)?;
+    ensure_len(extinction.len(), nlayers.checked_mul(nwave).ok_or(Error::BadLength)?)?;
+    ensure_len(tau.len(), extinction.len())?;
+    ensure_finite(altitude)?;
+    ensure_finite(extinction)?;
+    if extinction.iter().any(|&e| e < 0.0) {
+        return Err(Error::Domain);
+    }
+    if altitude.windows(2).any(|w| w[1] >= w[0]) {
+        return Err(Error::NotMonotonic);
+    }
+    cumulate(tau, nwave, itop, tau_max, ideep, |k, row, prev| {
+        let dz = altitude[k - 1] - altitude[k];
+        let e0 = &extinction[(k - 1) * nwave..k * nwave];
+        let e1 = &extinction[k * nwave..(k + 1) * nwave];
+        for (((t, &p), &a), &b) in row.iter_mut().zip(prev).zip(e0).zip(e1) {
+            *t = p + 0.5 * (a + b) * dz;
+        }
+    });
+    Ok(())
+}
+
+/// Optical depth from mass opacity `kappa` (cm² g⁻¹, `[nlayers][nwave]`) over
+/// pressure `pressure` (bar, strictly increasing with layer index) with
+/// gravity `gravity` (cm s⁻², one value for all layers or one per layer),
+/// for users without altitudes: dτ = κ dp / g, trapezoid-cumulated from `itop`:
+/// τ[k] = τ[k−1] + ½ (κ[k−1]/g[k−1] + κ[k]/g[k]) · 10⁶ (p[k] − p[k−1]).
+///
+/// `tau_max`, `ideep`, errors and untouched outputs as [`optical_depth`];
+/// `gravity` must have length 1 or nlayers, with finite positive values (`Domain`).
+///
+/// ```
+/// let kappa = [1e-6, 1e-6];
+/// let (mut tau, mut ideep) = ([0.0; 2], [0i32; 1]);
+/// respect::optical_depth_pressure(&kappa, &[0.0, 1.0], &[10.0], 1, 0, f64::INFINITY, &mut tau, &mut ideep).unwrap();
+/// assert!((tau[1] - 0.1).abs() < 1e-15);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn optical_depth_pressure(
+    kappa: &[f64],
+    pressure: &[f64],
+    gravity: &[f64],
+    nwave: usize,
+    itop: usize,
+    tau_max: f64,
+    tau: &mut [f64],
+    ideep: &mut [i32],
+) -> Result<()> {
+    let nlayers = pressure.len();
+    check_common(nlayers, nwave, itop, tau_max, ideep)?;
+    ensure_len(kappa.len(), nlayers.checked_mul(nwave).ok_or(Error::BadLength)?)?;
+    ensure_len(tau.len(), kappa.len())?;
+    if gravity.len() != 1 && gravity.len() != nlayers {
+        return Err(Error::BadLength);
+    }
+    ensure_finite(pressure)?;
+    ensure_finite(gravity)?;
+    ensure_finite(kappa)?;
+    if kappa.iter().any(|&e| e < 0.0) || gravity.iter().any(|&g| g <= 0.0) || pressure[0] < 0.0 {
+        return Err(Error::Domain);
+    }
+    crate::error::ensure_increasing(pressure)?;
+    let g = |k: usize| if gravity.len() == 1 { gravity[0] } else { gravity[k] };
+    cumulate(tau, nwave, itop, tau_max, ideep, |k, row, prev| {
+        let dp = BARYE_PER_BAR * (pressure[k] - pressure[k - 1]);
+        let (c0, c1) = (0.5 * dp / g(k - 1), 0.5 * dp / g(k));
+        let k0 = &kappa[(k - 1) * nwave..k * nwave];
+        let k1 = &kappa[k * nwave..(k + 1) * nwave];
+        for (((t, &p), &a), &b) in row.iter_mut().zip(prev).zip(k0).zip(k1) {
+            *t = p + (c0 * a + c1 * b);
+        }
+    });
+    Ok(())
+}

@@ -1,0 +1,292 @@
+//! Emergent intensity of a plane-parallel column in LTE (paper §4.1):
+//! I(μ) = B(τ_b) e^(−τ_b/μ) + ∫₀^τ_b B(τ) e^(−τ/μ) dτ/μ, with the bottom
+//! boundary at τ_b = τ[ideep] (upward intensity B there, as Pyrat Bay).
+//!
+//! Schemes:
+//! - [`RtScheme::Trapezoid`]: Pyrat Bay 2.x `_trapezoid.intensity` in meaning:
+//!   I = B[L] e^(−τ[L]/μ) − Σ_{k=itop}^{L−1} ½ (B[k] + B[k+1]) (e^(−τ[k+1]/μ) − e^(−τ[k]/μ)),
+//!   L = ideep; when L − itop = 1 the intensity is B[L] (Pyrat Bay's one-layer case).
+//! - [`RtScheme::Linear`]: B linear in τ inside each layer, integrated exactly.
+//!   With e_k = e^(−τ[k]/μ), Δ = (τ[k+1] − τ[k])/μ and
+//!   G_k = (e_k − e_{k+1})/Δ − e_{k+1} = e_k (1 − (1 + Δ) e^(−Δ))/Δ, layer k gives
+//!   B[k] (e_k − e_{k+1} − G_k) + B[k+1] G_k, plus B[L] e_L at the bottom.
+//!   For Δ < 0.05 G_k = e_k Σ_{n≥2} (−1)ⁿ (n−1) Δ^(n−1)/n! (8 terms) replaces the
+//!   cancelling form; Δ = 0 gives G = 0; thick layers need nothing special.
+//!   For B = a + bτ with the boundary at τ_b: I = a + bμ (1 − e^(−τ_b/μ)) when τ[itop] = 0.
+//!
+//! Method: wavenumber blocks of 128 on the stack, layers outer, wavenumbers
+//! inner and contiguous; exponentials by a vectorisable e^x (`exp.rs`).
+//! τ is used as given (measured from the observer; normally τ[itop] = 0).
+//! Accuracy (tests/emission): TRAPEZOID equals Pyrat Bay 2.1.2 to ≤ 1e-12
+//! relative; LINEAR exact to 1e-13 relative for isothermal and linear sources
+//! at any layer spacing, second order on smooth sources.
+use super::exp::exp_neg;
+use crate::error::{ensure_len, Error};
+use crate::Result;
+
+/// Wavenumbers per block of the kernels (stack scratch).
+pub(crate) const BLK: usize = 128;
+
+/// Integration scheme of the intensity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RtScheme {
+    /// Pyrat Bay 2.x's trapezoid over d e^(−τ/μ) (C value `RESPECT_RT_TRAPEZOID` = 0).
+    Trapezoid,
+    /// Exact for a source linear in τ within each layer (C value `RESPECT_RT_LINEAR` = 1).
+    Linear,
+}
+
+impl RtScheme {
+    /// The scheme of a C value (0 Trapezoid, 1 Linear); `BadOption` otherwise.
+    ///
+    /// ```
+    /// assert_eq!(respect::RtScheme::from_i32(1), Ok(respect::RtScheme::Linear));
+    /// assert!(respect::RtScheme::from_i32(7).is_err());
+    /// ```
+    pub fn from_i32(v: i32) -> Result<Self> {
+        match v {
+            0 => Ok(RtScheme::Trapezoid),
+            1 => Ok(RtScheme::Linear),
+            _ => Err(Error::BadOption),
+        }
+    }
+}
+
+/// One atmospheric column: optical depth and source on the same layers.
+#[derive(Debug, Clone, Copy)]
+pub struct Column<'a> {
+    /// Optical depth τ `[nlayers][nwave]` (unitless), non-decreasing with layer
+    /// index from `itop` to the bottom layer of each wavenumber, τ[itop] ≥ 0.
+    pub tau: &'a [f64],
+    /// Source function (Planck intensity) `[nlayers][nwave]`, erg s⁻¹ cm⁻² sr⁻¹ cm.
+    pub bbody: &'a [f64],
+    /// Number of wavenumbers (row length).
+    pub nwave: usize,
+    /// Bottom layer per wavenumber (`nwave`, in [itop, nlayers − 1]); `None`: nlayers − 1.
+    pub ideep: Option<&'a [i32]>,
+    /// Top layer of the integration.
+    pub itop: usize,
+}
+
+impl<'a> Column<'a> {
+    /// A column with every wavenumber integrated from layer 0 to the bottom.
+    ///
+    /// ```
+    /// let c = respect::Column::new(&[0.0, 1.0], &[2.0, 2.0], 1);
+    /// assert_eq!(c.nlayers(), 2);
+    /// ```
+    pub fn new(tau: &'a [f64], bbody: &'a [f64], nwave: usize) -> Self {
+        Column { tau, bbody, nwave, ideep: None, itop: 0 }
+    }
+
+    /// Number of layers (`tau.len() / nwave`, 0 when nwave is 0).
+    ///
+    /// ```
+    /// assert_eq!(respect::Column::new(&[0.0; 6], &[0.0; 6], 3).nlayers(), 2);
+    /// ```
+    pub fn nlayers(&self) -> usize {
+        self.tau.len().checked_div(self.nwave).unwrap_or(0)
+    }
+
+    /// Bottom layer of wavenumber `w` (valid after `validate`).
+    #[inline]
+    pub(crate) fn last(&self, w: usize) -> usize {
+        match self.ideep {
+            Some(d) => d.get(w).map_or(0, |&v| v as usize),
+            None => self.nlayers() - 1,
+        }
+    }
+
+    /// Checks lengths, itop, ideep and the used part of τ and B; returns nlayers.
+    pub(crate) fn validate(&self) -> Result<usize> {
+        let nw = self.nwave;
+        if nw == 0 || self.tau.is_empty() || !self.tau.len().is_multiple_of(nw) {
+            return Err(Error::BadLength);
+        }
+        ensure_len(self.bbody.len(), self.tau.len())?;
+        let nl = self.tau.len() / nw;
+        if nl > i32::MAX as usize {
+            return Err(Error::BadLength);
+        }
+        if let Some(d) = self.ideep {
+            ensure_len(d.len(), nw)?;
+        }
+        if self.itop >= nl {
+            return Err(Error::Domain);
+        }
+        if let Some(d) = self.ideep {
+            if d.iter().any(|&v| v < self.itop as i32 || v as usize >= nl) {
+                return Err(Error::Domain);
+            }
+        }
+        let kmax = (0..nw).map(|w| self.last(w)).max().unwrap_or(0);
+        // finiteness of the used rows (below ideep only when another column uses them)
+        let mut finite = true;
+        let mut negative = false;
+        let mut decreasing = false;
+        for k in self.itop..=kmax {
+            let t = &self.tau[k * nw..(k + 1) * nw];
+            let b = &self.bbody[k * nw..(k + 1) * nw];
+            for w in 0..nw {
+                if k <= self.last(w) {
+                    finite &= t[w].is_finite() && b[w].is_finite();
+                    if k == self.itop {
+                        negative |= t[w] < 0.0;
+                    } else {
+                        decreasing |= t[w] < self.tau[(k - 1) * nw + w];
+                    }
+                }
+            }
+        }
+        if !finite {
+            return Err(Error::NonFinite);
+        }
+        if negative {
+            return Err(Error::Domain);
+        }
+        if decreasing {
+            return Err(Error::NotMonotonic);
+        }
+        Ok(nl)
+    }
+}
+
+/// Checks a set of cosines: non-empty, finite, in (0, 1].
+pub(crate) fn check_mu(mu: &[f64]) -> Result<()> {
+    if mu.is_empty() {
+        return Err(Error::BadLength);
+    }
+    crate::error::ensure_finite(mu)?;
+    if mu.iter().any(|&m| !(m > 0.0 && m <= 1.0)) {
+        return Err(Error::Domain);
+    }
+    Ok(())
+}
+
+/// G_k / e_k = (1 − (1 + Δ) e^(−Δ))/Δ by its series, for Δ < 0.05.
+#[inline(always)]
+pub(crate) fn g_series(d: f64) -> f64 {
+    let mut p = -1.0 / 45_360.0;
+    p = p * d + 1.0 / 5_760.0;
+    p = p * d - 1.0 / 840.0;
+    p = p * d + 1.0 / 144.0;
+    p = p * d - 1.0 / 30.0;
+    p = p * d + 1.0 / 8.0;
+    p = p * d - 1.0 / 3.0;
+    p = p * d + 0.5;
+    p * d
+}
+
+/// Threshold of Δ below which the series of G is used.
+pub(crate) const G_SERIES_MAX: f64 = 0.05;
+
+/// Intensities at cosine `mu` of wavenumbers w0..w0+n (n ≤ BLK) into `res[..n]`.
+pub(crate) fn block_intensity(
+    col: &Column,
+    nl: usize,
+    mu: f64,
+    scheme: RtScheme,
+    w0: usize,
+    n: usize,
+    res: &mut [f64; BLK],
+) {
+    let nw = col.nwave;
+    let itop = col.itop;
+    let inv = 1.0 / mu;
+    let mut lastf = [0.0f64; BLK];
+    let mut eprev = [0.0f64; BLK];
+    let mut elast = [0.0f64; BLK];
+    let mut acc = [0.0f64; BLK];
+    let mut kmax = itop;
+    for i in 0..n {
+        let l = col.last(w0 + i);
+        kmax = kmax.max(l);
+        lastf[i] = l as f64;
+    }
+    let t0 = &col.tau[itop * nw + w0..][..n];
+    for i in 0..n {
+        eprev[i] = exp_neg(-t0[i] * inv);
+        elast[i] = eprev[i];
+    }
+    for k in itop..kmax.min(nl - 1) {
+        let kf = k as f64;
+        let ta = &col.tau[k * nw + w0..][..n];
+        let tb = &col.tau[(k + 1) * nw + w0..][..n];
+        let ba = &col.bbody[k * nw + w0..][..n];
+        let bb = &col.bbody[(k + 1) * nw + w0..][..n];
+        let (lastf, eprev, elast, acc) = (&lastf[..n], &mut eprev[..n], &mut elast[..n], &mut acc[..n]);
+        match scheme {
+            RtScheme::Trapezoid => {
+                for i in 0..n {
+                    let e = exp_neg(-tb[i] * inv);
+                    let term = 0.5 * (ba[i] + bb[i]) * (e - eprev[i]);
+                    let active = kf < lastf[i];
+                    acc[i] -= if active { term } else { 0.0 };
+                    elast[i] = if kf + 1.0 == lastf[i] { e } else { elast[i] };
+                    eprev[i] = e;
+                }
+            }
+            RtScheme::Linear => {
+                for i in 0..n {
+                    let e = exp_neg(-tb[i] * inv);
+                    let d = (tb[i] - ta[i]) * inv;
+                    let diff = eprev[i] - e;
+                    let g = if d < G_SERIES_MAX {
+                        eprev[i] * g_series(d)
+                    } else {
+                        diff / d - e
+                    };
+                    let term = ba[i] * (diff - g) + bb[i] * g;
+                    let active = kf < lastf[i];
+                    acc[i] += if active { term } else { 0.0 };
+                    elast[i] = if kf + 1.0 == lastf[i] { e } else { elast[i] };
+                    eprev[i] = e;
+                }
+            }
+        }
+    }
+    for i in 0..n {
+        let l = col.last(w0 + i);
+        let bl = col.bbody[l * nw + w0 + i];
+        res[i] = match scheme {
+            RtScheme::Trapezoid if l == itop + 1 => bl,
+            _ => bl * elast[i] + acc[i],
+        };
+    }
+}
+
+/// Emergent intensity at the cosines `mu` (each in (0, 1]) of the column
+/// `col` by `scheme`, written to `out` `[nmu][nwave]` in erg s⁻¹ cm⁻² sr⁻¹ cm
+/// (the unit of `bbody`): I(μ) = B(τ_b) e^(−τ_b/μ) + ∫ B e^(−τ/μ) dτ/μ.
+///
+/// Errors: `BadLength` (nwave = 0, no layers, lengths inconsistent, empty
+/// `mu`, `out.len() ≠ nmu·nwave`), `Domain` (itop ≥ nlayers, ideep outside
+/// [itop, nlayers − 1], τ[itop] < 0, μ ∉ (0, 1]), `NonFinite` (NaN/inf in
+/// the used τ, B or μ), `NotMonotonic` (τ decreasing with depth). `out` is
+/// untouched on error.
+///
+/// ```
+/// use respect::{intensity, Column, RtScheme};
+/// let tau = [0.0, 0.5, 3.0];
+/// let b = [7.0, 7.0, 7.0];
+/// let mut out = [0.0; 2];
+/// intensity(&Column::new(&tau, &b, 1), &[1.0, 0.5], RtScheme::Linear, &mut out).unwrap();
+/// assert!((out[0] - 7.0).abs() < 1e-13 && (out[1] - 7.0).abs() < 1e-13);
+/// ```
+pub fn intensity(col: &Column, mu: &[f64], scheme: RtScheme, out: &mut [f64]) -> Result<()> {
+    let nl = col.validate()?;
+    check_mu(mu)?;
+    ensure_len(out.len(), mu.len().checked_mul(col.nwave).ok_or(Error::BadLength)?)?;
+    let nw = col.nwave;
+    let mut res = [0.0f64; BLK];
+    let mut w0 = 0;
+    while w0 < nw {
+        let n = BLK.min(nw - w0);
+        for (j, &m) in mu.iter().enumerate() {
+            block_intensity(col, nl, m, scheme, w0, n, &mut res);
+            out[j * nw + w0..][..n].copy_from_slice(&res[..n]);
+        }
+        w0 += n;
+    }
+    Ok(())
+}
