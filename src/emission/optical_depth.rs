@@ -39,6 +39,22 @@ fn check_common(nlayers: usize, nwave: usize, itop: usize, tau_max: f64, ideep: 
     Ok(())
 }
 
+/// One pass over an opacity array: `NonFinite` before `Domain` (negative).
+fn check_values(xs: &[f64]) -> Result<()> {
+    let (mut nonfinite, mut negative) = (false, false);
+    for &x in xs {
+        nonfinite |= !x.is_finite();
+        negative |= x < 0.0;
+    }
+    if nonfinite {
+        Err(Error::NonFinite)
+    } else if negative {
+        Err(Error::Domain)
+    } else {
+        Ok(())
+    }
+}
+
 /// Cumulates `tau` and `ideep` once the per-layer increments are known; `inc(k, row)`
 /// writes the increment between layers k − 1 and k into `row`.
 fn cumulate(
@@ -108,10 +124,7 @@ pub fn optical_depth(
     ensure_len(extinction.len(), nlayers.checked_mul(nwave).ok_or(Error::BadLength)?)?;
     ensure_len(tau.len(), extinction.len())?;
     ensure_finite(altitude)?;
-    ensure_finite(extinction)?;
-    if extinction.iter().any(|&e| e < 0.0) {
-        return Err(Error::Domain);
-    }
+    check_values(extinction)?;
     if altitude.windows(2).any(|w| w[1] >= w[0]) {
         return Err(Error::NotMonotonic);
     }
@@ -161,8 +174,8 @@ pub fn optical_depth_pressure(
     }
     ensure_finite(pressure)?;
     ensure_finite(gravity)?;
-    ensure_finite(kappa)?;
-    if kappa.iter().any(|&e| e < 0.0) || gravity.iter().any(|&g| g <= 0.0) || pressure[0] < 0.0 {
+    check_values(kappa)?;
+    if gravity.iter().any(|&g| g <= 0.0) || pressure[0] < 0.0 {
         return Err(Error::Domain);
     }
     crate::error::ensure_increasing(pressure)?;

@@ -25,7 +25,7 @@ use crate::error::{ensure_len, Error};
 use crate::Result;
 
 /// Wavenumbers per block of the kernels (stack scratch).
-pub(crate) const BLK: usize = 128;
+pub(crate) const BLK: usize = 64;
 
 /// Integration scheme of the intensity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
