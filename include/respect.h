@@ -27,6 +27,18 @@
 // Patch version of the library.
 #define RESPECT_VERSION_PATCH 0
 
+// Pyrat Bay 2.x's trapezoid intensity scheme (`scheme` argument).
+#define RESPECT_RT_TRAPEZOID 0
+
+// Intensity scheme exact for a source linear in τ within each layer.
+#define RESPECT_RT_LINEAR 1
+
+// Largest Gauss–Legendre order of `respect_gauss_legendre_mu` / `respect_flux_gauss`.
+#define RESPECT_MAX_GAUSS_ORDER 64
+
+// Number of angles of Pyrat Bay's default set (`respect_pyratbay_angles`).
+#define RESPECT_PYRATBAY_NANGLES 5
+
 // Status of a fallible entry point. Values are explicit and never reused.
 typedef enum {
   // Success: the outputs were written.
@@ -67,6 +79,89 @@ const char *respect_status_message(int32_t status);
 
 // The library version as a static, NUL-terminated string "MAJOR.MINOR.PATCH".
 const char *respect_version(void);
+
+// Optical depth from extinction (cm⁻¹, `[nlayers][nwave]`) over altitude (cm,
+// strictly decreasing, `nlayers`), trapezoid-cumulated from layer `itop`, with
+// the Pyrat Bay `tau_max` cut: writes `tau` `[nlayers][nwave]` and `ideep`
+// (`nwave`: first layer below itop with τ ≥ tau_max, else nlayers − 1).
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported).
+respect_status respect_optical_depth(const double *extinction, const double *altitude, size_t nlayers, size_t nwave, size_t itop, double tau_max, double *tau, int32_t *ideep);
+
+// Optical depth from mass opacity κ (cm² g⁻¹, `[nlayers][nwave]`) over pressure
+// (bar, strictly increasing) with gravity (cm s⁻², `ngravity` = 1 or nlayers):
+// dτ = κ dp / g, cut and `ideep` as `respect_optical_depth`.
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported).
+respect_status respect_optical_depth_pressure(const double *kappa, const double *pressure, size_t nlayers, size_t nwave, const double *gravity, size_t ngravity, size_t itop, double tau_max, double *tau, int32_t *ideep);
+
+// Emergent intensity `out` `[nmu][nwave]` of the column (`tau`, `bbody`
+// `[nlayers][nwave]`, bottom layers `ideep` or NULL for nlayers − 1, top layer
+// `itop`) at the cosines `mu` (in (0, 1]) by `scheme` (`RESPECT_RT_TRAPEZOID`,
+// `RESPECT_RT_LINEAR`; other values give `RESPECT_ERR_BAD_OPTION`).
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+respect_status respect_intensity(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, const double *mu, size_t nmu, int32_t scheme, double *out);
+
+// Hemispheric flux `out` (`nwave`) = Σ_j weights[j] I(mu[j]) of the column (as
+// `respect_intensity`) over any angle set (`nmu` cosines and weights).
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+respect_status respect_flux(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, const double *mu, const double *weights, size_t nmu, int32_t scheme, double *out);
+
+// Hemispheric flux by Gauss–Legendre quadrature in μ of order `order`
+// (1..=`RESPECT_MAX_GAUSS_ORDER`, else `RESPECT_ERR_DOMAIN`).
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+respect_status respect_flux_gauss(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, size_t order, int32_t scheme, double *out);
+
+// Angle-free hemispheric flux, exact for a source linear in τ within each layer:
+// F = 2π [B(τ_b) E3(τ_b) + ∫ B E2 dτ].
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+respect_status respect_flux_e3(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, double *out);
+
+// Gauss–Legendre cosines `mu` and hemispheric-flux weights `weights` (each
+// `order` long; F = Σ W_j I(μ_j)).
+//
+// # Safety
+// `mu` and `weights` point to `order` doubles (NULL is reported).
+respect_status respect_gauss_legendre_mu(size_t order, double *mu, double *weights);
+
+// Pyrat Bay 2.x's default angles (0, 20, 40, 60, 80 degrees): cosines `mu`
+// and flux weights `weights`, `RESPECT_PYRATBAY_NANGLES` each.
+//
+// # Safety
+// `mu` and `weights` point to `RESPECT_PYRATBAY_NANGLES` doubles (NULL is reported).
+respect_status respect_pyratbay_angles(double *mu, double *weights);
+
+// Opaque gray cloud deck at `p_cloud` (bar) applied in place to `tau`, `bbody`
+// (`[nlayers][nwave]`) and `ideep` (`nwave`) on `pressure` (bar, increasing);
+// writes the cloud layer index to `icloud`.
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported).
+respect_status respect_cloud_deck(const double *pressure, size_t nlayers, size_t nwave, double p_cloud, double *tau, double *bbody, int32_t *ideep, int32_t *icloud);
+
+// Intensity Jacobian `out` `[nmu][nlayers][nwave]`: ∂I/∂B (when `dbdt` is NULL)
+// or ∂I/∂T = ∂I/∂B · dbdt (`dbdt` = ∂B/∂T `[nlayers][nwave]`).
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported; `ideep`, `dbdt` may be NULL).
+respect_status respect_intensity_jacobian(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, const double *mu, size_t nmu, int32_t scheme, const double *dbdt, double *out);
+
+// Flux Jacobian `out` `[nlayers][nwave]` over the angle set (`mu`, `weights`,
+// `nmu`): ∂F/∂B (`dbdt` NULL) or ∂F/∂T (`dbdt` = ∂B/∂T).
+//
+// # Safety
+// Pointers to arrays of the stated lengths (NULL is reported; `ideep`, `dbdt` may be NULL).
+respect_status respect_flux_jacobian(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, const double *mu, const double *weights, size_t nmu, int32_t scheme, const double *dbdt, double *out);
 
 // Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
 // and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.

@@ -10,9 +10,12 @@ pub const RESPECT_RT_TRAPEZOID: i32 = 0;
 /// Intensity scheme exact for a source linear in τ within each layer.
 pub const RESPECT_RT_LINEAR: i32 = 1;
 /// Largest Gauss–Legendre order of `respect_gauss_legendre_mu` / `respect_flux_gauss`.
-pub const RESPECT_MAX_GAUSS_ORDER: usize = crate::MAX_GAUSS_ORDER;
+pub const RESPECT_MAX_GAUSS_ORDER: usize = 64;
 /// Number of angles of Pyrat Bay's default set (`respect_pyratbay_angles`).
-pub const RESPECT_PYRATBAY_NANGLES: usize = crate::PYRATBAY_NANGLES;
+pub const RESPECT_PYRATBAY_NANGLES: usize = 5;
+const _: () = assert!(
+    RESPECT_MAX_GAUSS_ORDER == crate::MAX_GAUSS_ORDER && RESPECT_PYRATBAY_NANGLES == crate::PYRATBAY_NANGLES
+);
 
 /// Borrows a column: `tau`, `bbody` `[nlayers][nwave]`, `ideep` (`nwave`, optional).
 unsafe fn column<'a>(
