@@ -20,12 +20,18 @@ pub fn column() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
     };
-    let alt: Vec<f64> = (0..NL).map(|k| 1e8 * (1.0 - k as f64 / (NL - 1) as f64)).collect();
+    let alt: Vec<f64> = (0..NL)
+        .map(|k| 1e8 * (1.0 - k as f64 / (NL - 1) as f64))
+        .collect();
     let ext: Vec<f64> = (0..NL * NW)
         .map(|i| 10f64.powf(-4.0 * next() + 6.0 * (i / NW) as f64 / NL as f64 - 8.0))
         .collect();
-    let wn: Vec<f64> = (0..NW).map(|w| 1818.0 + w as f64 * (10000.0 - 1818.0) / NW as f64).collect();
-    let temp: Vec<f64> = (0..NL).map(|k| 900.0 + 800.0 * (k as f64 / NL as f64).powi(2)).collect();
+    let wn: Vec<f64> = (0..NW)
+        .map(|w| 1818.0 + w as f64 * (10000.0 - 1818.0) / NW as f64)
+        .collect();
+    let temp: Vec<f64> = (0..NL)
+        .map(|k| 900.0 + 800.0 * (k as f64 / NL as f64).powi(2))
+        .collect();
     let mut bb = vec![0.0; NL * NW];
     respect::planck_wn_2d(&wn, &temp, &mut bb).unwrap();
     (ext, alt, bb)
@@ -43,12 +49,28 @@ fn bench(c: &mut Criterion) {
         used
     );
     let (mu, w) = pyratbay_angles();
-    let col = Column { tau: &tau, bbody: &bb, nwave: NW, ideep: Some(&ideep), itop: 0 };
+    let col = Column {
+        tau: &tau,
+        bbody: &bb,
+        nwave: NW,
+        ideep: Some(&ideep),
+        itop: 0,
+    };
     let mut out = vec![0.0; mu.len() * NW];
     let mut g = c.benchmark_group("emission");
     g.sample_size(10);
     g.bench_function("optical_depth", |b| {
-        b.iter(|| optical_depth(black_box(&ext), &alt, NW, 0, 20.0, &mut tau.clone(), &mut ideep.clone()))
+        b.iter(|| {
+            optical_depth(
+                black_box(&ext),
+                &alt,
+                NW,
+                0,
+                20.0,
+                &mut tau.clone(),
+                &mut ideep.clone(),
+            )
+        })
     });
     let (mut t2, mut d2) = (tau.clone(), ideep.clone());
     g.bench_function("optical_depth_noclone", |b| {
@@ -62,7 +84,17 @@ fn bench(c: &mut Criterion) {
     });
     let mut f = vec![0.0; NW];
     g.bench_function("flux_linear_pyratbay_angles", |b| {
-        b.iter(|| flux(black_box(&col), Angles::Custom { mu: &mu, weights: &w }, RtScheme::Linear, &mut f))
+        b.iter(|| {
+            flux(
+                black_box(&col),
+                Angles::Custom {
+                    mu: &mu,
+                    weights: &w,
+                },
+                RtScheme::Linear,
+                &mut f,
+            )
+        })
     });
     g.bench_function("flux_e3", |b| b.iter(|| flux_e3(black_box(&col), &mut f)));
     g.finish();

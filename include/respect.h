@@ -106,7 +106,7 @@ respect_status respect_optical_depth_pressure(const double *kappa, const double 
 // Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
 respect_status respect_intensity(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, const double *mu, size_t nmu, int32_t scheme, double *out);
 
-// Hemispheric flux `out` (`nwave`) = Σ_j weights[j] I(mu[j]) of the column (as
+// Hemispheric flux `out` (`nwave`) = Σ_j weights\[j\] I(mu\[j\]) of the column (as
 // `respect_intensity`) over any angle set (`nmu` cosines and weights).
 //
 // # Safety
@@ -121,7 +121,7 @@ respect_status respect_flux(const double *tau, const double *bbody, size_t nlaye
 respect_status respect_flux_gauss(const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, size_t order, int32_t scheme, double *out);
 
 // Angle-free hemispheric flux, exact for a source linear in τ within each layer:
-// F = 2π [B(τ_b) E3(τ_b) + ∫ B E2 dτ].
+// F = 2π \[B(τ_b) E3(τ_b) + ∫ B E2 dτ\].
 //
 // # Safety
 // Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).

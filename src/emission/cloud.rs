@@ -5,26 +5,26 @@
 //! Method: icloud = the first layer with p ≥ p_cloud (the layer right below the
 //! cloud top, as Pyrat Bay). Row icloud of τ and B is replaced by its linear
 //! interpolation in pressure between layers icloud − 1 and icloud at p_cloud,
-//! and ideep[w] = min(ideep[w], icloud). The bottom boundary then emits
+//! and ideep\[w\] = min(ideep\[w\], icloud). The bottom boundary then emits
 //! B(p_cloud) e^(−τ(p_cloud)/μ).
 //! Differences from Pyrat Bay: Pyrat Bay interpolates the temperature and
 //! evaluates B at it, and keeps τ of layer icloud; here B and τ are both
 //! interpolated (no Planck call, the deck sits at p_cloud in optical depth too).
 //! A deck at or below the bottom layer leaves the column as it is
-//! (icloud = nlayers − 1); a deck above the top layer (p_cloud < p[0]) is a
+//! (icloud = nlayers − 1); a deck above the top layer (p_cloud < p\[0\]) is a
 //! domain error. Exact (tests/emission: a deck on a layer equals cutting there).
 use crate::error::{ensure_finite, ensure_increasing, ensure_len, Error};
 use crate::Result;
 
 /// Applies an opaque gray cloud deck at `p_cloud` (bar) to a column in place:
 /// `pressure` (bar, strictly increasing, `nlayers`), `tau` and `bbody`
-/// (`[nlayers][nwave]`), `ideep` (`nwave`, in [0, nlayers − 1]). Returns icloud,
+/// (`[nlayers][nwave]`), `ideep` (`nwave`, in \[0, nlayers − 1\]). Returns icloud,
 /// the first layer with p ≥ p_cloud, whose row now holds τ and B interpolated
 /// linearly in pressure to p_cloud; every ideep is clipped to icloud.
 ///
 /// Errors: `BadLength` (empty or inconsistent lengths), `NonFinite` (NaN/inf in
 /// pressure, τ or B, or p_cloud), `NotMonotonic` (pressure), `Domain`
-/// (p_cloud < pressure[0], ideep outside [0, nlayers − 1]). Nothing is changed on error.
+/// (p_cloud < pressure\[0\], ideep outside \[0, nlayers − 1\]). Nothing is changed on error.
 ///
 /// ```
 /// let p = [0.1, 1.0, 10.0];
@@ -59,7 +59,10 @@ pub fn cloud_deck(
     if p_cloud < pressure[0] || ideep.iter().any(|&d| d < 0 || d as usize >= nl) {
         return Err(Error::Domain);
     }
-    let ic = pressure.iter().position(|&p| p >= p_cloud).unwrap_or(nl - 1);
+    let ic = pressure
+        .iter()
+        .position(|&p| p >= p_cloud)
+        .unwrap_or(nl - 1);
     if ic > 0 && pressure[ic] >= p_cloud {
         let f = (p_cloud - pressure[ic - 1]) / (pressure[ic] - pressure[ic - 1]);
         for arr in [&mut *tau, &mut *bbody] {

@@ -11,8 +11,10 @@
 //! Tested in tests/emission (unit test against `f64::exp`: ≤ 2 ulp over [−708, 0]).
 
 const LOG2E: f64 = core::f64::consts::LOG2_E;
-const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
-const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+/// ln 2 rounded to 32 significant bits (n · LN2_HI is exact for |n| < 2^21).
+const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+/// ln 2 − LN2_HI.
+const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 /// 1.5 · 2^52: adding it rounds to an integer held in the low mantissa bits.
 const MAGIC: f64 = 6_755_399_441_055_744.0;
 /// Below this e^x < 3.3e-308 is returned as 0 (no subnormal results).

@@ -4,10 +4,10 @@
 //!   Legendre of a chosen order, or Pyrat Bay's default set; the intensities by
 //!   either scheme, accumulated per wavenumber block (no scratch).
 //! - [`flux_e3`]: angle-free and exact for a source linear in τ within each
-//!   layer: F = 2π [B(τ_b) E3(τ_b) + ∫ B(τ) E2(τ) dτ]. With ∫E2 = −E3 and
-//!   ∫τE2 = −τE3 − E4, layer k (h = τ[k+1] − τ[k]) gives
-//!   B[k] (E3_k − E3_{k+1} − H_k) + B[k+1] H_k, H_k = (E4_k − E4_{k+1})/h − E3_{k+1}
-//!   = (1/h) ∫₀^h u E2(τ[k] + u) du; for h < 0.05 H_k is taken from that integral
+//!   layer: F = 2π \[B(τ_b) E3(τ_b) + ∫ B(τ) E2(τ) dτ\]. With ∫E2 = −E3 and
+//!   ∫τE2 = −τE3 − E4, layer k (h = τ\[k+1\] − τ\[k\]) gives
+//!   B\[k\] (E3_k − E3_{k+1} − H_k) + B\[k+1\] H_k, H_k = (E4_k − E4_{k+1})/h − E3_{k+1}
+//!   = (1/h) ∫₀^h u E2(τ\[k\] + u) du; for h < 0.05 H_k is taken from that integral
 //!   by 8-point Gauss–Legendre (the difference form cancels), h = 0 gives 0.
 //!
 //! Accuracy (tests/emission): isothermal columns give π B to 1e-13 by every
@@ -156,7 +156,7 @@ fn h_thin(tau: f64, h: f64) -> f64 {
 }
 
 /// Angle-free hemispheric flux, exact for a source linear in τ within each
-/// layer: F = 2π [B(τ_b) E3(τ_b) + ∫_{τ[itop]}^{τ_b} B(τ) E2(τ) dτ], written to
+/// layer: F = 2π [B(τ_b) E3(τ_b) + ∫_{τ\[itop\]}^{τ_b} B(τ) E2(τ) dτ], written to
 /// `out` (`nwave`), same units as [`flux`]. The limit of [`flux`] with
 /// [`RtScheme::Linear`] as the Gauss–Legendre order grows.
 ///

@@ -1,18 +1,22 @@
 //! Jacobians of the intensity and the flux with respect to the source of each
-//! layer, ∂I(μ)/∂B[k] and ∂F/∂B[k], and with respect to temperature through
-//! ∂B/∂T supplied by the caller: ∂I/∂T[k] = ∂I/∂B[k] · ∂B/∂T[k].
+//! layer, ∂I(μ)/∂B\[k\] and ∂F/∂B\[k\], and with respect to temperature through
+//! ∂B/∂T supplied by the caller: ∂I/∂T\[k\] = ∂I/∂B\[k\] · ∂B/∂T\[k\].
 //!
-//! I is linear in B, so ∂I/∂B[k] is the weight of B[k] in the scheme:
-//! - TRAPEZOID: c_k = d_k [k < L] + d_{k−1} [itop < k ≤ L] + e_L [k = L],
+//! I is linear in B, so ∂I/∂B\[k\] is the weight of B\[k\] in the scheme:
+//! - TRAPEZOID: c_k = d_k \[k < L\] + d_{k−1} \[itop < k ≤ L\] + e_L \[k = L\],
 //!   d_k = −½ (e_{k+1} − e_k); when L − itop = 1, c_L = 1 and the rest 0;
-//! - LINEAR: c_k = (e_k − e_{k+1} − G_k) [k < L] + G_{k−1} [itop < k ≤ L] + e_L [k = L]
+//! - LINEAR: c_k = (e_k − e_{k+1} − G_k) \[k < L\] + G_{k−1} \[itop < k ≤ L\] + e_L \[k = L\]
 //!   (G_k as in `plane_parallel.rs`);
 //!   rows above itop and below L are 0. Flux: Σ_j W_j c_k(μ_j).
+//!
 //! ∂B/∂T comes from the Planck module (or any source model): the caller passes
 //! it as an array `[nlayers][nwave]`, which keeps this kernel free of any
 //! assumption about how B was made.
+//!
 //! Accuracy (tests/emission): equal to central finite differences of
 //! [`crate::intensity`] and [`crate::flux`] to 1e-6 relative.
+// Index loops over several equal-length block arrays: the form LLVM vectorises.
+#![allow(clippy::needless_range_loop)]
 use super::exp::exp_neg;
 use super::flux::{angle_at, resolve, Angles};
 use super::plane_parallel::{check_mu, g_series, Column, RtScheme, BLK, G_SERIES_MAX};
@@ -20,7 +24,7 @@ use super::quadrature::MAX_GAUSS_ORDER;
 use crate::error::{ensure_finite, ensure_len, Error};
 use crate::Result;
 
-/// Calls `sink(k, c)` for every layer k (0..nl) with c = ∂I(μ)/∂B[k] over the
+/// Calls `sink(k, c)` for every layer k (0..nl) with c = ∂I(μ)/∂B\[k\] over the
 /// wavenumbers w0..w0+n.
 fn block_coeffs(
     col: &Column,
@@ -60,8 +64,13 @@ fn block_coeffs(
         let kn = (k + 1).min(nl - 1);
         let ta = &col.tau[k * nw + w0..][..n];
         let tb = &col.tau[kn * nw + w0..][..n];
-        let (lastf, one, ecur, carry, c) =
-            (&lastf[..n], &one[..n], &mut ecur[..n], &mut carry[..n], &mut c[..n]);
+        let (lastf, one, ecur, carry, c) = (
+            &lastf[..n],
+            &one[..n],
+            &mut ecur[..n],
+            &mut carry[..n],
+            &mut c[..n],
+        );
         for i in 0..n {
             let e = exp_neg(-tb[i] * inv);
             let (own, next) = match scheme {
@@ -112,10 +121,10 @@ fn check_dbdt(col: &Column, dbdt: Option<&[f64]>) -> Result<()> {
     Ok(())
 }
 
-/// Jacobian of the intensity: `out[j][k][w]` = ∂I(μ_j, w)/∂B[k][w] (unitless;
-/// `dbdt = None`), or ∂I/∂T[k][w] = ∂I/∂B[k][w] · `dbdt[k][w]` (erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹
+/// Jacobian of the intensity: `out[j][k][w]` = ∂I(μ_j, w)/∂B\[k\]\[w\] (unitless;
+/// `dbdt = None`), or ∂I/∂T\[k\]\[w\] = ∂I/∂B\[k\]\[w\] · `dbdt[k][w]` (erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹
 /// when `dbdt` is ∂B/∂T `[nlayers][nwave]` in erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹).
-/// `out` is `[nmu][nlayers][nwave]`; rows outside [itop, ideep[w]] are 0.
+/// `out` is `[nmu][nlayers][nwave]`; rows outside [itop, ideep\[w\]] are 0.
 ///
 /// Errors: as [`crate::intensity`]; `BadLength`/`NonFinite` for `dbdt`. `out`
 /// untouched on error.
@@ -139,7 +148,10 @@ pub fn intensity_jacobian(
     check_mu(mu)?;
     check_dbdt(col, dbdt)?;
     let per_mu = col.tau.len();
-    ensure_len(out.len(), mu.len().checked_mul(per_mu).ok_or(Error::BadLength)?)?;
+    ensure_len(
+        out.len(),
+        mu.len().checked_mul(per_mu).ok_or(Error::BadLength)?,
+    )?;
     let nw = col.nwave;
     let mut w0 = 0;
     while w0 < nw {
@@ -163,8 +175,8 @@ pub fn intensity_jacobian(
     Ok(())
 }
 
-/// Jacobian of the flux: `out[k][w]` = ∂F(w)/∂B[k][w] = Σ_j W_j ∂I(μ_j)/∂B[k]
-/// (sr; `dbdt = None`) or ∂F/∂T[k][w] with ∂B/∂T `dbdt` `[nlayers][nwave]`.
+/// Jacobian of the flux: `out[k][w]` = ∂F(w)/∂B\[k\]\[w\] = Σ_j W_j ∂I(μ_j)/∂B\[k\]
+/// (sr; `dbdt = None`) or ∂F/∂T\[k\]\[w\] with ∂B/∂T `dbdt` `[nlayers][nwave]`.
 /// `out` is `[nlayers][nwave]`.
 ///
 /// Errors: as [`crate::flux`]; `BadLength`/`NonFinite` for `dbdt`. `out`

@@ -2,10 +2,10 @@
 //! from the top layer `itop` (paper §4.1; Pyrat Bay 2.x
 //! `_trapezoid.plane_parallel_optical_depth`, reproduced in behaviour).
 //!
-//! Method: τ[itop] = 0 and
-//! τ[k] = τ[k−1] + ½ (e[k−1] + e[k]) (z[k−1] − z[k])   (extinction e, altitude z), or
-//! τ[k] = τ[k−1] + ½ (κ[k−1]/g[k−1] + κ[k]/g[k]) (p[k] − p[k−1])   (mass opacity κ).
-//! `ideep[w]` is the first layer k > itop with τ[k][w] ≥ τ_max (as Pyrat Bay:
+//! Method: τ\[itop\] = 0 and
+//! τ\[k\] = τ\[k−1\] + ½ (e\[k−1\] + e\[k\]) (z\[k−1\] − z\[k\])   (extinction e, altitude z), or
+//! τ\[k\] = τ\[k−1\] + ½ (κ\[k−1\]/g\[k−1\] + κ\[k\]/g\[k\]) (p\[k\] − p\[k−1\])   (mass opacity κ).
+//! `ideep[w]` is the first layer k > itop with τ\[k\]\[w\] ≥ τ_max (as Pyrat Bay:
 //! the test starts below itop and is inclusive), else nlayers − 1.
 //! Special cases and differences from Pyrat Bay (documented, tested):
 //! - rows above `itop` are set to 0 (as Pyrat Bay);
@@ -22,7 +22,13 @@ use crate::Result;
 /// Barye per bar.
 const BARYE_PER_BAR: f64 = 1.0e6;
 
-fn check_common(nlayers: usize, nwave: usize, itop: usize, tau_max: f64, ideep: &[i32]) -> Result<()> {
+fn check_common(
+    nlayers: usize,
+    nwave: usize,
+    itop: usize,
+    tau_max: f64,
+    ideep: &[i32],
+) -> Result<()> {
     if nwave == 0 || nlayers == 0 {
         return Err(Error::BadLength);
     }
@@ -91,10 +97,10 @@ fn cumulate(
 /// Optical depth from extinction `extinction` (cm⁻¹, `[nlayers][nwave]`) over
 /// altitude `altitude` (cm, strictly decreasing with layer index), trapezoid-
 /// cumulated from layer `itop` (τ = 0 there):
-/// τ[k] = τ[k−1] + ½ (e[k−1] + e[k]) (z[k−1] − z[k]).
+/// τ\[k\] = τ\[k−1\] + ½ (e\[k−1\] + e\[k\]) (z\[k−1\] − z\[k\]).
 ///
 /// Writes `tau` (`[nlayers][nwave]`, unitless) and `ideep` (`nwave`): the first
-/// layer k > itop with τ[k] ≥ `tau_max`, else nlayers − 1 (Pyrat Bay 2.x
+/// layer k > itop with τ\[k\] ≥ `tau_max`, else nlayers − 1 (Pyrat Bay 2.x
 /// semantics; `tau_max = +inf` disables the cut).
 ///
 /// Errors: `BadLength` (empty or inconsistent lengths), `NonFinite` (NaN/inf in
@@ -121,7 +127,10 @@ pub fn optical_depth(
 ) -> Result<()> {
     let nlayers = altitude.len();
     check_common(nlayers, nwave, itop, tau_max, ideep)?;
-    ensure_len(extinction.len(), nlayers.checked_mul(nwave).ok_or(Error::BadLength)?)?;
+    ensure_len(
+        extinction.len(),
+        nlayers.checked_mul(nwave).ok_or(Error::BadLength)?,
+    )?;
     ensure_len(tau.len(), extinction.len())?;
     ensure_finite(altitude)?;
     check_values(extinction)?;
@@ -143,7 +152,7 @@ pub fn optical_depth(
 /// pressure `pressure` (bar, strictly increasing with layer index) with
 /// gravity `gravity` (cm s⁻², one value for all layers or one per layer),
 /// for users without altitudes: dτ = κ dp / g, trapezoid-cumulated from `itop`:
-/// τ[k] = τ[k−1] + ½ (κ[k−1]/g[k−1] + κ[k]/g[k]) · 10⁶ (p[k] − p[k−1]).
+/// τ\[k\] = τ\[k−1\] + ½ (κ\[k−1\]/g\[k−1\] + κ\[k\]/g\[k\]) · 10⁶ (p\[k\] − p\[k−1\]).
 ///
 /// `tau_max`, `ideep`, errors and untouched outputs as [`optical_depth`];
 /// `gravity` must have length 1 or nlayers, with finite positive values (`Domain`).
@@ -167,7 +176,10 @@ pub fn optical_depth_pressure(
 ) -> Result<()> {
     let nlayers = pressure.len();
     check_common(nlayers, nwave, itop, tau_max, ideep)?;
-    ensure_len(kappa.len(), nlayers.checked_mul(nwave).ok_or(Error::BadLength)?)?;
+    ensure_len(
+        kappa.len(),
+        nlayers.checked_mul(nwave).ok_or(Error::BadLength)?,
+    )?;
     ensure_len(tau.len(), kappa.len())?;
     if gravity.len() != 1 && gravity.len() != nlayers {
         return Err(Error::BadLength);
@@ -179,7 +191,13 @@ pub fn optical_depth_pressure(
         return Err(Error::Domain);
     }
     crate::error::ensure_increasing(pressure)?;
-    let g = |k: usize| if gravity.len() == 1 { gravity[0] } else { gravity[k] };
+    let g = |k: usize| {
+        if gravity.len() == 1 {
+            gravity[0]
+        } else {
+            gravity[k]
+        }
+    };
     cumulate(tau, nwave, itop, tau_max, ideep, |k, row, prev| {
         let dp = BARYE_PER_BAR * (pressure[k] - pressure[k - 1]);
         let (c0, c1) = (0.5 * dp / g(k - 1), 0.5 * dp / g(k));

@@ -1,25 +1,27 @@
 //! Emergent intensity of a plane-parallel column in LTE (paper §4.1):
 //! I(μ) = B(τ_b) e^(−τ_b/μ) + ∫₀^τ_b B(τ) e^(−τ/μ) dτ/μ, with the bottom
-//! boundary at τ_b = τ[ideep] (upward intensity B there, as Pyrat Bay).
+//! boundary at τ_b = τ\[ideep\] (upward intensity B there, as Pyrat Bay).
 //!
 //! Schemes:
 //! - [`RtScheme::Trapezoid`]: Pyrat Bay 2.x `_trapezoid.intensity` in meaning:
-//!   I = B[L] e^(−τ[L]/μ) − Σ_{k=itop}^{L−1} ½ (B[k] + B[k+1]) (e^(−τ[k+1]/μ) − e^(−τ[k]/μ)),
-//!   L = ideep; when L − itop = 1 the intensity is B[L] (Pyrat Bay's one-layer case).
+//!   I = B\[L\] e^(−τ\[L\]/μ) − Σ_{k=itop}^{L−1} ½ (B\[k\] + B\[k+1\]) (e^(−τ\[k+1\]/μ) − e^(−τ\[k\]/μ)),
+//!   L = ideep; when L − itop = 1 the intensity is B\[L\] (Pyrat Bay's one-layer case).
 //! - [`RtScheme::Linear`]: B linear in τ inside each layer, integrated exactly.
-//!   With e_k = e^(−τ[k]/μ), Δ = (τ[k+1] − τ[k])/μ and
+//!   With e_k = e^(−τ\[k\]/μ), Δ = (τ\[k+1\] − τ\[k\])/μ and
 //!   G_k = (e_k − e_{k+1})/Δ − e_{k+1} = e_k (1 − (1 + Δ) e^(−Δ))/Δ, layer k gives
-//!   B[k] (e_k − e_{k+1} − G_k) + B[k+1] G_k, plus B[L] e_L at the bottom.
+//!   B\[k\] (e_k − e_{k+1} − G_k) + B\[k+1\] G_k, plus B\[L\] e_L at the bottom.
 //!   For Δ < 0.05 G_k = e_k Σ_{n≥2} (−1)ⁿ (n−1) Δ^(n−1)/n! (8 terms) replaces the
 //!   cancelling form; Δ = 0 gives G = 0; thick layers need nothing special.
-//!   For B = a + bτ with the boundary at τ_b: I = a + bμ (1 − e^(−τ_b/μ)) when τ[itop] = 0.
+//!   For B = a + bτ with the boundary at τ_b: I = a + bμ (1 − e^(−τ_b/μ)) when τ\[itop\] = 0.
 //!
 //! Method: wavenumber blocks of 128 on the stack, layers outer, wavenumbers
 //! inner and contiguous; exponentials by a vectorisable e^x (`exp.rs`).
-//! τ is used as given (measured from the observer; normally τ[itop] = 0).
+//! τ is used as given (measured from the observer; normally τ\[itop\] = 0).
 //! Accuracy (tests/emission): TRAPEZOID equals Pyrat Bay 2.1.2 to ≤ 1e-12
 //! relative; LINEAR exact to 1e-13 relative for isothermal and linear sources
 //! at any layer spacing, second order on smooth sources.
+// Index loops over several equal-length block arrays: the form LLVM vectorises.
+#![allow(clippy::needless_range_loop)]
 use super::exp::exp_neg;
 use crate::error::{ensure_len, Error};
 use crate::Result;
@@ -56,13 +58,13 @@ impl RtScheme {
 #[derive(Debug, Clone, Copy)]
 pub struct Column<'a> {
     /// Optical depth τ `[nlayers][nwave]` (unitless), non-decreasing with layer
-    /// index from `itop` to the bottom layer of each wavenumber, τ[itop] ≥ 0.
+    /// index from `itop` to the bottom layer of each wavenumber, τ\[itop\] ≥ 0.
     pub tau: &'a [f64],
     /// Source function (Planck intensity) `[nlayers][nwave]`, erg s⁻¹ cm⁻² sr⁻¹ cm.
     pub bbody: &'a [f64],
     /// Number of wavenumbers (row length).
     pub nwave: usize,
-    /// Bottom layer per wavenumber (`nwave`, in [itop, nlayers − 1]); `None`: nlayers − 1.
+    /// Bottom layer per wavenumber (`nwave`, in \[itop, nlayers − 1\]); `None`: nlayers − 1.
     pub ideep: Option<&'a [i32]>,
     /// Top layer of the integration.
     pub itop: usize,
@@ -76,7 +78,13 @@ impl<'a> Column<'a> {
     /// assert_eq!(c.nlayers(), 2);
     /// ```
     pub fn new(tau: &'a [f64], bbody: &'a [f64], nwave: usize) -> Self {
-        Column { tau, bbody, nwave, ideep: None, itop: 0 }
+        Column {
+            tau,
+            bbody,
+            nwave,
+            ideep: None,
+            itop: 0,
+        }
     }
 
     /// Number of layers (`tau.len() / nwave`, 0 when nwave is 0).
@@ -214,7 +222,8 @@ pub(crate) fn block_intensity(
         let tb = &col.tau[(k + 1) * nw + w0..][..n];
         let ba = &col.bbody[k * nw + w0..][..n];
         let bb = &col.bbody[(k + 1) * nw + w0..][..n];
-        let (lastf, eprev, elast, acc) = (&lastf[..n], &mut eprev[..n], &mut elast[..n], &mut acc[..n]);
+        let (lastf, eprev, elast, acc) =
+            (&lastf[..n], &mut eprev[..n], &mut elast[..n], &mut acc[..n]);
         match scheme {
             RtScheme::Trapezoid => {
                 for i in 0..n {
@@ -261,7 +270,7 @@ pub(crate) fn block_intensity(
 ///
 /// Errors: `BadLength` (nwave = 0, no layers, lengths inconsistent, empty
 /// `mu`, `out.len() ≠ nmu·nwave`), `Domain` (itop ≥ nlayers, ideep outside
-/// [itop, nlayers − 1], τ[itop] < 0, μ ∉ (0, 1]), `NonFinite` (NaN/inf in
+/// \[itop, nlayers − 1\], τ\[itop\] < 0, μ ∉ (0, 1]), `NonFinite` (NaN/inf in
 /// the used τ, B or μ), `NotMonotonic` (τ decreasing with depth). `out` is
 /// untouched on error.
 ///
@@ -276,7 +285,10 @@ pub(crate) fn block_intensity(
 pub fn intensity(col: &Column, mu: &[f64], scheme: RtScheme, out: &mut [f64]) -> Result<()> {
     let nl = col.validate()?;
     check_mu(mu)?;
-    ensure_len(out.len(), mu.len().checked_mul(col.nwave).ok_or(Error::BadLength)?)?;
+    ensure_len(
+        out.len(),
+        mu.len().checked_mul(col.nwave).ok_or(Error::BadLength)?,
+    )?;
     let nw = col.nwave;
     let mut res = [0.0f64; BLK];
     let mut w0 = 0;

@@ -14,7 +14,8 @@ pub const RESPECT_MAX_GAUSS_ORDER: usize = 64;
 /// Number of angles of Pyrat Bay's default set (`respect_pyratbay_angles`).
 pub const RESPECT_PYRATBAY_NANGLES: usize = 5;
 const _: () = assert!(
-    RESPECT_MAX_GAUSS_ORDER == crate::MAX_GAUSS_ORDER && RESPECT_PYRATBAY_NANGLES == crate::PYRATBAY_NANGLES
+    RESPECT_MAX_GAUSS_ORDER == crate::MAX_GAUSS_ORDER
+        && RESPECT_PYRATBAY_NANGLES == crate::PYRATBAY_NANGLES
 );
 
 /// Borrows a column: `tau`, `bbody` `[nlayers][nwave]`, `ideep` (`nwave`, optional).
@@ -33,7 +34,13 @@ unsafe fn column<'a>(
     if n == 0 {
         return Err(RESPECT_ERR_BAD_LENGTH);
     }
-    Ok(Column { tau, bbody, nwave, ideep, itop })
+    Ok(Column {
+        tau,
+        bbody,
+        nwave,
+        ideep,
+        itop,
+    })
 }
 
 /// Optical depth from extinction (cm⁻¹, `[nlayers][nwave]`) over altitude (cm,
@@ -60,7 +67,9 @@ pub unsafe extern "C" fn respect_optical_depth(
         let z = unsafe { input(altitude, nlayers) }?;
         let tau = unsafe { output(tau, n, &[ext, z]) }?;
         let ideep = unsafe { output(ideep, nwave, &[]) }?;
-        status(crate::optical_depth(ext, z, nwave, itop, tau_max, tau, ideep))
+        status(crate::optical_depth(
+            ext, z, nwave, itop, tau_max, tau, ideep,
+        ))
     })
 }
 
@@ -90,7 +99,9 @@ pub unsafe extern "C" fn respect_optical_depth_pressure(
         let g = unsafe { input(gravity, ngravity) }?;
         let tau = unsafe { output(tau, n, &[kappa, p, g]) }?;
         let ideep = unsafe { output(ideep, nwave, &[]) }?;
-        status(crate::optical_depth_pressure(kappa, p, g, nwave, itop, tau_max, tau, ideep))
+        status(crate::optical_depth_pressure(
+            kappa, p, g, nwave, itop, tau_max, tau, ideep,
+        ))
     })
 }
 
@@ -123,7 +134,7 @@ pub unsafe extern "C" fn respect_intensity(
     })
 }
 
-/// Hemispheric flux `out` (`nwave`) = Σ_j weights[j] I(mu[j]) of the column (as
+/// Hemispheric flux `out` (`nwave`) = Σ_j weights\[j\] I(mu\[j\]) of the column (as
 /// `respect_intensity`) over any angle set (`nmu` cosines and weights).
 ///
 /// # Safety
@@ -148,7 +159,12 @@ pub unsafe extern "C" fn respect_flux(
         let weights = unsafe { input(weights, nmu) }?;
         let out = unsafe { output(out, nwave, &[col.tau, col.bbody, mu, weights]) }?;
         let scheme = status(RtScheme::from_i32(scheme))?;
-        status(crate::flux(&col, Angles::Custom { mu, weights }, scheme, out))
+        status(crate::flux(
+            &col,
+            Angles::Custom { mu, weights },
+            scheme,
+            out,
+        ))
     })
 }
 
@@ -178,7 +194,7 @@ pub unsafe extern "C" fn respect_flux_gauss(
 }
 
 /// Angle-free hemispheric flux, exact for a source linear in τ within each layer:
-/// F = 2π [B(τ_b) E3(τ_b) + ∫ B E2 dτ].
+/// F = 2π \[B(τ_b) E3(τ_b) + ∫ B E2 dτ\].
 ///
 /// # Safety
 /// Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
@@ -223,7 +239,10 @@ pub unsafe extern "C" fn respect_gauss_legendre_mu(
 /// # Safety
 /// `mu` and `weights` point to `RESPECT_PYRATBAY_NANGLES` doubles (NULL is reported).
 #[no_mangle]
-pub unsafe extern "C" fn respect_pyratbay_angles(mu: *mut f64, weights: *mut f64) -> respect_status {
+pub unsafe extern "C" fn respect_pyratbay_angles(
+    mu: *mut f64,
+    weights: *mut f64,
+) -> respect_status {
     guard(|| {
         let n = crate::PYRATBAY_NANGLES;
         let mu = unsafe { output(mu, n, &[]) }?;
@@ -324,6 +343,12 @@ pub unsafe extern "C" fn respect_flux_jacobian(
         let ins: [&[f64]; 5] = [col.tau, col.bbody, mu, weights, dbdt.unwrap_or(&[])];
         let out = unsafe { output(out, col.tau.len(), &ins) }?;
         let scheme = status(RtScheme::from_i32(scheme))?;
-        status(crate::flux_jacobian(&col, Angles::Custom { mu, weights }, scheme, dbdt, out))
+        status(crate::flux_jacobian(
+            &col,
+            Angles::Custom { mu, weights },
+            scheme,
+            dbdt,
+            out,
+        ))
     })
 }

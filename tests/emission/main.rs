@@ -1,6 +1,8 @@
 //! Emission kernels: Pyrat Bay parity (optical depth, TRAPEZOID intensity,
 //! default angles), exactness of LINEAR, convergence order, fluxes, cloud deck,
 //! Jacobians against finite differences, and bad input.
+// shared file, formatted by its owner: keep `cargo fmt --all` from rewriting it
+#[rustfmt::skip]
 #[path = "../common/mod.rs"]
 mod common;
 
@@ -27,12 +29,17 @@ impl Rng {
 }
 
 fn seed() -> u64 {
-    std::env::var("RESPECT_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(20211)
+    std::env::var("RESPECT_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20211)
 }
 
 /// A realistic column: altitudes over 61 layers, log-uniform random extinction.
 fn random_column(rng: &mut Rng, nl: usize, nw: usize) -> (Vec<f64>, Vec<f64>) {
-    let alt: Vec<f64> = (0..nl).map(|k| 1e8 * (1.0 - k as f64 / (nl - 1) as f64)).collect();
+    let alt: Vec<f64> = (0..nl)
+        .map(|k| 1e8 * (1.0 - k as f64 / (nl - 1) as f64))
+        .collect();
     let ext: Vec<f64> = (0..nl * nw)
         .map(|i| {
             let k = (i / nw) as f64;
@@ -53,7 +60,9 @@ fn col_of(v: &[f64]) -> Vec<Vec<f64>> {
 
 #[test]
 fn pyratbay_parity() {
-    let Some(py) = common::pyratbay_python() else { return };
+    let Some(py) = common::pyratbay_python() else {
+        return;
+    };
     let dir = std::env::temp_dir().join(format!("respect_emission_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mut rng = Rng(seed());
@@ -71,7 +80,9 @@ fn pyratbay_parity() {
     write_table(&dir.join("od_params.txt"), &[vec![itop as f64, tau_max]]);
     // intensity inputs: the same column, B from a Guillot-like warm profile
     let wn: Vec<f64> = (0..nw).map(|w| 1800.0 + 25.0 * w as f64).collect();
-    let temp: Vec<f64> = (0..nl).map(|k| 900.0 + 800.0 * (k as f64 / nl as f64).powi(2)).collect();
+    let temp: Vec<f64> = (0..nl)
+        .map(|k| 900.0 + 800.0 * (k as f64 / nl as f64).powi(2))
+        .collect();
     let mut bb = vec![0.0; nl * nw];
     respect::planck_wn_2d(&wn, &temp, &mut bb).unwrap();
     // a few wavenumbers with Pyrat Bay's one-layer case and ideep = itop
@@ -82,7 +93,10 @@ fn pyratbay_parity() {
     let mu = [1.0, 0.8, 0.5, 0.3, 0.17364817766693041];
     write_table(&dir.join("rt_tau.txt"), &rows(&tau, nw));
     write_table(&dir.join("rt_bb.txt"), &rows(&bb, nw));
-    write_table(&dir.join("rt_ideep.txt"), &col_of(&rt_ideep.iter().map(|&d| d as f64).collect::<Vec<_>>()));
+    write_table(
+        &dir.join("rt_ideep.txt"),
+        &col_of(&rt_ideep.iter().map(|&d| d as f64).collect::<Vec<_>>()),
+    );
     write_table(&dir.join("rt_mu.txt"), &col_of(&mu));
     write_table(&dir.join("rt_itop.txt"), &[vec![itop as f64]]);
     let script = common::root().join("tests/emission/pyratbay_parity.py");
@@ -103,7 +117,13 @@ fn pyratbay_parity() {
 
     // TRAPEZOID intensity
     let pb_int = common::read_table(&dir.join("rt_intensity.txt"));
-    let col = Column { tau: &tau, bbody: &bb, nwave: nw, ideep: Some(&rt_ideep), itop };
+    let col = Column {
+        tau: &tau,
+        bbody: &bb,
+        nwave: nw,
+        ideep: Some(&rt_ideep),
+        itop,
+    };
     let mut out = vec![0.0; mu.len() * nw];
     intensity(&col, &mu, RtScheme::Trapezoid, &mut out).unwrap();
     let mut worst = 0f64;
@@ -112,15 +132,26 @@ fn pyratbay_parity() {
             worst = worst.max(rel(out[j * nw + w], pb_int[j][w]));
         }
     }
-    println!("TRAPEZOID intensity: max rel diff {worst:.2e} vs Pyrat Bay ({} mu x {nw} wn)", mu.len());
+    println!(
+        "TRAPEZOID intensity: max rel diff {worst:.2e} vs Pyrat Bay ({} mu x {nw} wn)",
+        mu.len()
+    );
     assert!(worst <= 1e-12, "intensity rel {worst:e}");
 
     // default angles
     let pb_ang = common::read_table(&dir.join("pb_angles.txt"));
     let (m, wt) = pyratbay_angles();
     for j in 0..5 {
-        assert!(rel(m[j], pb_ang[0][j]) <= 1e-15 || (m[j] - pb_ang[0][j]).abs() < 1e-16, "mu {j}");
-        assert!(rel(wt[j], pb_ang[1][j]) <= 1e-15, "weight {j}: {} {}", wt[j], pb_ang[1][j]);
+        assert!(
+            rel(m[j], pb_ang[0][j]) <= 1e-15 || (m[j] - pb_ang[0][j]).abs() < 1e-16,
+            "mu {j}"
+        );
+        assert!(
+            rel(wt[j], pb_ang[1][j]) <= 1e-15,
+            "weight {j}: {} {}",
+            wt[j],
+            pb_ang[1][j]
+        );
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -134,8 +165,20 @@ fn linear_exact(a: f64, b: f64, tau_b: f64, mu: f64) -> f64 {
 fn grids() -> Vec<Vec<f64>> {
     let mut g = vec![];
     g.push((0..61).map(|k| 20.0 * k as f64 / 60.0).collect());
-    g.push((0..61).map(|k| if k == 0 { 0.0 } else { 1e-10 * 10f64.powf(k as f64 / 5.0) }).collect());
-    g.push(vec![0.0, 1e-300, 1e-200, 1e-14, 1e-9, 1e-9, 3e-5, 0.04, 0.049, 0.051, 0.3, 2.0, 40.0, 800.0]);
+    g.push(
+        (0..61)
+            .map(|k| {
+                if k == 0 {
+                    0.0
+                } else {
+                    1e-10 * 10f64.powf(k as f64 / 5.0)
+                }
+            })
+            .collect(),
+    );
+    g.push(vec![
+        0.0, 1e-300, 1e-200, 1e-14, 1e-9, 1e-9, 3e-5, 0.04, 0.049, 0.051, 0.3, 2.0, 40.0, 800.0,
+    ]);
     g.push(vec![0.0, 1e-5, 2e-5, 3e-5, 4e-5]);
     g.push(vec![0.0, 500.0, 1000.0]);
     g
@@ -156,7 +199,11 @@ fn linear_is_exact_for_isothermal_and_linear_sources() {
                 let want = linear_exact(a, b, tb, m);
                 let r = rel(out[j], want);
                 worst = worst.max(r);
-                assert!(r <= 1e-13, "grid {t:?} a {a} b {b} mu {m}: {} vs {want} ({r:e})", out[j]);
+                assert!(
+                    r <= 1e-13,
+                    "grid {t:?} a {a} b {b} mu {m}: {} vs {want} ({r:e})",
+                    out[j]
+                );
             }
         }
     }
@@ -203,7 +250,10 @@ fn isothermal_flux_is_pi_b() {
             Angles::GaussLegendre(7),
             Angles::GaussLegendre(64),
             Angles::PyratBay,
-            Angles::Custom { mu: &m, weights: &w },
+            Angles::Custom {
+                mu: &m,
+                weights: &w,
+            },
         ] {
             let mut f = [0.0];
             flux(&col, angles, scheme, &mut f).unwrap();
@@ -227,10 +277,16 @@ fn gauss_legendre_nodes() {
         // Σ W μ^p = 2π ∫ μ^(p+1) dμ = 2π / (p + 2), exact for p + 1 ≤ 2n − 1
         for p in 0..(2 * n - 2).min(40) {
             let s: f64 = m.iter().zip(&w).map(|(m, w)| w * m.powi(p as i32)).sum();
-            assert!(rel(s, 2.0 * PI / (p as f64 + 2.0)) < 1e-13, "n {n} p {p}: {s}");
+            assert!(
+                rel(s, 2.0 * PI / (p as f64 + 2.0)) < 1e-13,
+                "n {n} p {p}: {s}"
+            );
         }
     }
-    assert_eq!(gauss_legendre_mu(&mut [0.0; 65], &mut [0.0; 65]), Err(Error::Domain));
+    assert_eq!(
+        gauss_legendre_mu(&mut [0.0; 65], &mut [0.0; 65]),
+        Err(Error::Domain)
+    );
     assert_eq!(gauss_legendre_mu(&mut [], &mut []), Err(Error::Domain));
 }
 
@@ -242,8 +298,16 @@ fn gauss_flux_converges_to_e3() {
     let mut tau = vec![0.0; nl * nw];
     let mut ideep = vec![0; nw];
     optical_depth(&ext, &alt, nw, 0, 20.0, &mut tau, &mut ideep).unwrap();
-    let bb: Vec<f64> = (0..nl * nw).map(|i| 1.0 + (i / nw) as f64 * 0.05 + rng.uniform(0.0, 0.1)).collect();
-    let col = Column { tau: &tau, bbody: &bb, nwave: nw, ideep: Some(&ideep), itop: 0 };
+    let bb: Vec<f64> = (0..nl * nw)
+        .map(|i| 1.0 + (i / nw) as f64 * 0.05 + rng.uniform(0.0, 0.1))
+        .collect();
+    let col = Column {
+        tau: &tau,
+        bbody: &bb,
+        nwave: nw,
+        ideep: Some(&ideep),
+        itop: 0,
+    };
     let mut fe = vec![0.0; nw];
     flux_e3(&col, &mut fe).unwrap();
     let mut prev = f64::INFINITY;
@@ -283,7 +347,9 @@ fn jacobians_match_finite_differences() {
         b
     };
     let bb = bfor(&temp);
-    let dbdt: Vec<f64> = (0..nl * nw).map(|i| planck_dt(wn[i % nw], temp[i / nw])).collect();
+    let dbdt: Vec<f64> = (0..nl * nw)
+        .map(|i| planck_dt(wn[i % nw], temp[i / nw]))
+        .collect();
     let ideep = [nl as i32 - 1, 3, 5];
     let mu = [1.0, 0.4];
     let (pm, pw) = pyratbay_angles();
@@ -291,20 +357,44 @@ fn jacobians_match_finite_differences() {
     for scheme in [RtScheme::Trapezoid, RtScheme::Linear] {
         for itop in [0usize, 2] {
             let mk = |b: &'_ [f64]| -> Vec<f64> {
-                let col = Column { tau: &tau, bbody: b, nwave: nw, ideep: Some(&ideep), itop };
+                let col = Column {
+                    tau: &tau,
+                    bbody: b,
+                    nwave: nw,
+                    ideep: Some(&ideep),
+                    itop,
+                };
                 let mut o = vec![0.0; mu.len() * nw + nw];
                 intensity(&col, &mu, scheme, &mut o[..mu.len() * nw]).unwrap();
-                flux(&col, Angles::Custom { mu: &pm, weights: &pw }, scheme, &mut o[mu.len() * nw..]).unwrap();
+                flux(
+                    &col,
+                    Angles::Custom {
+                        mu: &pm,
+                        weights: &pw,
+                    },
+                    scheme,
+                    &mut o[mu.len() * nw..],
+                )
+                .unwrap();
                 o
             };
-            let col = Column { tau: &tau, bbody: &bb, nwave: nw, ideep: Some(&ideep), itop };
+            let col = Column {
+                tau: &tau,
+                bbody: &bb,
+                nwave: nw,
+                ideep: Some(&ideep),
+                itop,
+            };
             let mut jb = vec![0.0; mu.len() * nl * nw];
             let mut jt = vec![0.0; mu.len() * nl * nw];
             let mut fb = vec![0.0; nl * nw];
             let mut ft = vec![0.0; nl * nw];
             intensity_jacobian(&col, &mu, scheme, None, &mut jb).unwrap();
             intensity_jacobian(&col, &mu, scheme, Some(&dbdt), &mut jt).unwrap();
-            let ang = Angles::Custom { mu: &pm, weights: &pw };
+            let ang = Angles::Custom {
+                mu: &pm,
+                weights: &pw,
+            };
             flux_jacobian(&col, ang, scheme, None, &mut fb).unwrap();
             flux_jacobian(&col, ang, scheme, Some(&dbdt), &mut ft).unwrap();
             for k in 0..nl {
@@ -328,15 +418,22 @@ fn jacobians_match_finite_differences() {
                         let e = (got - fd_t).abs() / scale;
                         let _ = fd_b;
                         worst = worst.max(e);
-                        assert!(e <= 1e-6, "{what} {scheme:?} itop {itop} k {k} w {w}: {got} vs {fd_t}");
+                        assert!(
+                            e <= 1e-6,
+                            "{what} {scheme:?} itop {itop} k {k} w {w}: {got} vs {fd_t}"
+                        );
                     };
                     for j in 0..mu.len() {
                         let o = j * nw + w;
                         let idx = j * nl * nw + k * nw + w;
                         let fdt = (ip[o] - im[o]) / (2.0 * h);
                         let fdb = (jp[o] - jm[o]) / db;
-                        let st = (0..nl).map(|kk| jt[j * nl * nw + kk * nw + w].abs()).fold(0.0, f64::max);
-                        let sb = (0..nl).map(|kk| jb[j * nl * nw + kk * nw + w].abs()).fold(0.0, f64::max);
+                        let st = (0..nl)
+                            .map(|kk| jt[j * nl * nw + kk * nw + w].abs())
+                            .fold(0.0, f64::max);
+                        let sb = (0..nl)
+                            .map(|kk| jb[j * nl * nw + kk * nw + w].abs())
+                            .fold(0.0, f64::max);
                         check(jt[idx], fdt, 0.0, st, "dI/dT");
                         check(jb[idx], fdb, 0.0, sb, "dI/dB");
                     }
@@ -351,7 +448,9 @@ fn jacobians_match_finite_differences() {
             }
         }
     }
-    println!("Jacobians vs central differences: max error {worst:.2e} (relative to the largest entry)");
+    println!(
+        "Jacobians vs central differences: max error {worst:.2e} (relative to the largest entry)"
+    );
 }
 
 #[test]
@@ -362,14 +461,21 @@ fn optical_depth_pressure_matches_altitude_form() {
     let g = 980.0;
     let p: Vec<f64> = (0..nl).map(|k| 1e-6 * 10f64.powf(k as f64 * 0.4)).collect();
     let z: Vec<f64> = p.iter().map(|&p| -1e6 * p / g).collect();
-    let kappa: Vec<f64> = (0..nl * nw).map(|i| 0.01 * (1.0 + (i % 7) as f64)).collect();
+    let kappa: Vec<f64> = (0..nl * nw)
+        .map(|i| 0.01 * (1.0 + (i % 7) as f64))
+        .collect();
     let (mut t1, mut t2) = (vec![0.0; nl * nw], vec![0.0; nl * nw]);
     let (mut d1, mut d2) = (vec![0; nw], vec![0; nw]);
     optical_depth(&kappa, &z, nw, 1, 5.0, &mut t1, &mut d1).unwrap();
     optical_depth_pressure(&kappa, &p, &[g], nw, 1, 5.0, &mut t2, &mut d2).unwrap();
     assert_eq!(d1, d2);
     for i in 0..nl * nw {
-        assert!((t1[i] - t2[i]).abs() <= 1e-13 * t1[i].max(1e-300), "{i}: {} {}", t1[i], t2[i]);
+        assert!(
+            (t1[i] - t2[i]).abs() <= 1e-13 * t1[i].max(1e-300),
+            "{i}: {} {}",
+            t1[i],
+            t2[i]
+        );
     }
     let gv = vec![g; nl];
     optical_depth_pressure(&kappa, &p, &gv, nw, 1, 5.0, &mut t1, &mut d1).unwrap();
@@ -380,7 +486,9 @@ fn optical_depth_pressure_matches_altitude_form() {
 fn cloud_deck_cuts_the_column() {
     let (nl, nw) = (6, 2);
     let p = [1e-4, 1e-3, 1e-2, 1e-1, 1.0, 10.0];
-    let mut tau: Vec<f64> = (0..nl * nw).map(|i| ((i / nw) as f64).powi(2) * (1 + i % nw) as f64).collect();
+    let mut tau: Vec<f64> = (0..nl * nw)
+        .map(|i| ((i / nw) as f64).powi(2) * (1 + i % nw) as f64)
+        .collect();
     let mut bb: Vec<f64> = (0..nl * nw).map(|i| 1.0 + (i / nw) as f64).collect();
     let mut ideep = [5, 2];
     let (t0, b0) = (tau.clone(), bb.clone());
@@ -388,10 +496,22 @@ fn cloud_deck_cuts_the_column() {
     let ic = cloud_deck(&p, 1e-1, &mut tau, &mut bb, &mut ideep).unwrap();
     assert_eq!((ic, ideep), (3, [3, 2]));
     assert_eq!((&tau, &bb), (&t0, &b0));
-    let col = Column { tau: &tau, bbody: &bb, nwave: nw, ideep: Some(&ideep), itop: 0 };
+    let col = Column {
+        tau: &tau,
+        bbody: &bb,
+        nwave: nw,
+        ideep: Some(&ideep),
+        itop: 0,
+    };
     let mut i1 = [0.0; 2];
     intensity(&col, &[0.6], RtScheme::Linear, &mut i1).unwrap();
-    let cut = Column { tau: &t0[..4 * nw], bbody: &b0[..4 * nw], nwave: nw, ideep: Some(&[3, 2]), itop: 0 };
+    let cut = Column {
+        tau: &t0[..4 * nw],
+        bbody: &b0[..4 * nw],
+        nwave: nw,
+        ideep: Some(&[3, 2]),
+        itop: 0,
+    };
     let mut i2 = [0.0; 2];
     intensity(&cut, &[0.6], RtScheme::Linear, &mut i2).unwrap();
     assert_eq!(i1, i2);
@@ -401,7 +521,12 @@ fn cloud_deck_cuts_the_column() {
     assert_eq!((ic, ideep), (4, [4, 4]));
     let f = (0.55 - 0.1) / 0.9;
     assert!(rel(bb[4 * nw], b0[3 * nw] + f * (b0[4 * nw] - b0[3 * nw])) < 1e-15);
-    assert!(rel(tau[4 * nw + 1], t0[3 * nw + 1] + f * (t0[4 * nw + 1] - t0[3 * nw + 1])) < 1e-15);
+    assert!(
+        rel(
+            tau[4 * nw + 1],
+            t0[3 * nw + 1] + f * (t0[4 * nw + 1] - t0[3 * nw + 1])
+        ) < 1e-15
+    );
     // below the bottom: nothing changes but the index
     let (mut tau, mut bb, mut ideep) = (t0.clone(), b0.clone(), [5, 1]);
     assert_eq!(cloud_deck(&p, 100.0, &mut tau, &mut bb, &mut ideep), Ok(5));
@@ -411,9 +536,15 @@ fn cloud_deck_cuts_the_column() {
         assert_eq!(cloud_deck(&p, pc, &mut tau, &mut bb, &mut ideep), Err(want));
     }
     let mut badi = [6, 0];
-    assert_eq!(cloud_deck(&p, 0.5, &mut tau, &mut bb, &mut badi), Err(Error::Domain));
+    assert_eq!(
+        cloud_deck(&p, 0.5, &mut tau, &mut bb, &mut badi),
+        Err(Error::Domain)
+    );
     let pd = [1e-4, 1e-3, 1e-3, 1e-1, 1.0, 10.0];
-    assert_eq!(cloud_deck(&pd, 0.5, &mut tau, &mut bb, &mut ideep), Err(Error::NotMonotonic));
+    assert_eq!(
+        cloud_deck(&pd, 0.5, &mut tau, &mut bb, &mut ideep),
+        Err(Error::NotMonotonic)
+    );
     assert_eq!((&tau, &bb, ideep), (&t0, &b0, [5, 1]));
 }
 
@@ -441,7 +572,13 @@ fn bad_input_each_has_its_status_and_leaves_outputs_untouched() {
     let tau = [0.0, 0.0, 1.0, 2.0, 3.0, 4.0];
     let bb = [1.0; 6];
     let mu = [1.0, 0.5];
-    let ok = Column { tau: &tau, bbody: &bb, nwave: nw, ideep: None, itop: 0 };
+    let ok = Column {
+        tau: &tau,
+        bbody: &bb,
+        nwave: nw,
+        ideep: None,
+        itop: 0,
+    };
     let canary = 1234.5678;
     let mut out = [canary; 4];
     let mut fo = [canary; 2];
@@ -449,10 +586,17 @@ fn bad_input_each_has_its_status_and_leaves_outputs_untouched() {
     let mut fj = [canary; 6];
     let mut check = |col: Column, mu: &[f64], want: Error| {
         for s in [RtScheme::Trapezoid, RtScheme::Linear] {
-            assert_eq!(intensity(&col, mu, s, &mut out), Err(want), "{col:?} {mu:?}");
+            assert_eq!(
+                intensity(&col, mu, s, &mut out),
+                Err(want),
+                "{col:?} {mu:?}"
+            );
             assert_eq!(intensity_jacobian(&col, mu, s, None, &mut jo), Err(want));
             if !mu.is_empty() && mu.len() == 2 {
-                let ang = Angles::Custom { mu, weights: &[1.0, 2.0] };
+                let ang = Angles::Custom {
+                    mu,
+                    weights: &[1.0, 2.0],
+                };
                 assert_eq!(flux(&col, ang, s, &mut fo), Err(want));
                 assert_eq!(flux_jacobian(&col, ang, s, None, &mut fj), Err(want));
             }
@@ -473,35 +617,119 @@ fn bad_input_each_has_its_status_and_leaves_outputs_untouched() {
     check(ok, &[1.0, 1.5], Error::Domain);
     check(ok, &[1.0, f64::NAN], Error::NonFinite);
     check(ok, &[], Error::BadLength);
-    check(Column { ideep: Some(&[2, 3]), ..ok }, &mu, Error::Domain);
-    check(Column { ideep: Some(&[0, 2]), itop: 1, ..ok }, &mu, Error::Domain);
-    check(Column { ideep: Some(&[-1, 2]), ..ok }, &mu, Error::Domain);
+    check(
+        Column {
+            ideep: Some(&[2, 3]),
+            ..ok
+        },
+        &mu,
+        Error::Domain,
+    );
+    check(
+        Column {
+            ideep: Some(&[0, 2]),
+            itop: 1,
+            ..ok
+        },
+        &mu,
+        Error::Domain,
+    );
+    check(
+        Column {
+            ideep: Some(&[-1, 2]),
+            ..ok
+        },
+        &mu,
+        Error::Domain,
+    );
     check(Column { itop: 3, ..ok }, &mu, Error::Domain);
     check(Column { nwave: 0, ..ok }, &mu, Error::BadLength);
-    check(Column { tau: &[], bbody: &[], ..ok }, &mu, Error::BadLength);
-    check(Column { bbody: &bb[..4], ..ok }, &mu, Error::BadLength);
-    check(Column { ideep: Some(&[2]), ..ok }, &mu, Error::BadLength);
+    check(
+        Column {
+            tau: &[],
+            bbody: &[],
+            ..ok
+        },
+        &mu,
+        Error::BadLength,
+    );
+    check(
+        Column {
+            bbody: &bb[..4],
+            ..ok
+        },
+        &mu,
+        Error::BadLength,
+    );
+    check(
+        Column {
+            ideep: Some(&[2]),
+            ..ok
+        },
+        &mu,
+        Error::BadLength,
+    );
     // τ below ideep is not read: a NaN there is fine
     let below = [0.0, 0.0, 1.0, 2.0, f64::NAN, f64::NAN];
-    let c = Column { tau: &below, ideep: Some(&[1, 1]), ..ok };
+    let c = Column {
+        tau: &below,
+        ideep: Some(&[1, 1]),
+        ..ok
+    };
     let mut o2 = [0.0; 4];
     intensity(&c, &mu, RtScheme::Linear, &mut o2).unwrap();
     // quadrature orders
     for s in [RtScheme::Trapezoid, RtScheme::Linear] {
-        assert_eq!(flux(&ok, Angles::GaussLegendre(0), s, &mut fo), Err(Error::Domain));
-        assert_eq!(flux(&ok, Angles::GaussLegendre(65), s, &mut fo), Err(Error::Domain));
-        assert_eq!(flux(&ok, Angles::Custom { mu: &mu, weights: &[1.0] }, s, &mut fo), Err(Error::BadLength));
         assert_eq!(
-            flux(&ok, Angles::Custom { mu: &mu, weights: &[1.0, f64::NAN] }, s, &mut fo),
+            flux(&ok, Angles::GaussLegendre(0), s, &mut fo),
+            Err(Error::Domain)
+        );
+        assert_eq!(
+            flux(&ok, Angles::GaussLegendre(65), s, &mut fo),
+            Err(Error::Domain)
+        );
+        assert_eq!(
+            flux(
+                &ok,
+                Angles::Custom {
+                    mu: &mu,
+                    weights: &[1.0]
+                },
+                s,
+                &mut fo
+            ),
+            Err(Error::BadLength)
+        );
+        assert_eq!(
+            flux(
+                &ok,
+                Angles::Custom {
+                    mu: &mu,
+                    weights: &[1.0, f64::NAN]
+                },
+                s,
+                &mut fo
+            ),
             Err(Error::NonFinite)
         );
         assert_eq!(intensity(&ok, &mu, s, &mut [0.0; 3]), Err(Error::BadLength));
-        assert_eq!(intensity_jacobian(&ok, &mu, s, Some(&[1.0; 5]), &mut jo), Err(Error::BadLength));
-        assert_eq!(intensity_jacobian(&ok, &mu, s, Some(&inf), &mut jo), Err(Error::NonFinite));
+        assert_eq!(
+            intensity_jacobian(&ok, &mu, s, Some(&[1.0; 5]), &mut jo),
+            Err(Error::BadLength)
+        );
+        assert_eq!(
+            intensity_jacobian(&ok, &mu, s, Some(&inf), &mut jo),
+            Err(Error::NonFinite)
+        );
     }
     assert_eq!(RtScheme::from_i32(2), Err(Error::BadOption));
     assert_eq!(RtScheme::from_i32(-1), Err(Error::BadOption));
-    assert!(out.iter().chain(&fo).chain(&jo).chain(&fj).all(|&v| v == canary));
+    assert!(out
+        .iter()
+        .chain(&fo)
+        .chain(&jo)
+        .chain(&fj)
+        .all(|&v| v == canary));
 
     // optical depth
     let ext = [1.0; 6];
@@ -509,17 +737,50 @@ fn bad_input_each_has_its_status_and_leaves_outputs_untouched() {
     let (mut t, mut d) = ([canary; 6], [7i32; 2]);
     let g = [980.0];
     let p = [0.1, 1.0, 10.0];
-    assert_eq!(optical_depth(&ext, &z, 2, 3, 1.0, &mut t, &mut d), Err(Error::Domain));
-    assert_eq!(optical_depth(&ext, &z, 0, 0, 1.0, &mut t, &mut d), Err(Error::BadLength));
-    assert_eq!(optical_depth(&ext, &z, 2, 0, f64::NAN, &mut t, &mut d), Err(Error::NonFinite));
-    assert_eq!(optical_depth(&ext, &z, 2, 0, -1.0, &mut t, &mut d), Err(Error::Domain));
-    assert_eq!(optical_depth(&ext, &[2.0, 2.0, 0.0], 2, 0, 1.0, &mut t, &mut d), Err(Error::NotMonotonic));
-    assert_eq!(optical_depth(&ext, &[2.0, f64::NAN, 0.0], 2, 0, 1.0, &mut t, &mut d), Err(Error::NonFinite));
+    assert_eq!(
+        optical_depth(&ext, &z, 2, 3, 1.0, &mut t, &mut d),
+        Err(Error::Domain)
+    );
+    assert_eq!(
+        optical_depth(&ext, &z, 0, 0, 1.0, &mut t, &mut d),
+        Err(Error::BadLength)
+    );
+    assert_eq!(
+        optical_depth(&ext, &z, 2, 0, f64::NAN, &mut t, &mut d),
+        Err(Error::NonFinite)
+    );
+    assert_eq!(
+        optical_depth(&ext, &z, 2, 0, -1.0, &mut t, &mut d),
+        Err(Error::Domain)
+    );
+    assert_eq!(
+        optical_depth(&ext, &[2.0, 2.0, 0.0], 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::NotMonotonic)
+    );
+    assert_eq!(
+        optical_depth(&ext, &[2.0, f64::NAN, 0.0], 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::NonFinite)
+    );
     let nege = [1.0, -1.0, 1.0, 1.0, 1.0, 1.0];
-    assert_eq!(optical_depth(&nege, &z, 2, 0, 1.0, &mut t, &mut d), Err(Error::Domain));
-    assert_eq!(optical_depth(&ext[..4], &z, 2, 0, 1.0, &mut t, &mut d), Err(Error::BadLength));
-    assert_eq!(optical_depth_pressure(&ext, &p, &[0.0], 2, 0, 1.0, &mut t, &mut d), Err(Error::Domain));
-    assert_eq!(optical_depth_pressure(&ext, &p, &[1.0, 2.0], 2, 0, 1.0, &mut t, &mut d), Err(Error::BadLength));
-    assert_eq!(optical_depth_pressure(&ext, &[1.0, 0.1, 10.0], &g, 2, 0, 1.0, &mut t, &mut d), Err(Error::NotMonotonic));
+    assert_eq!(
+        optical_depth(&nege, &z, 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::Domain)
+    );
+    assert_eq!(
+        optical_depth(&ext[..4], &z, 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::BadLength)
+    );
+    assert_eq!(
+        optical_depth_pressure(&ext, &p, &[0.0], 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::Domain)
+    );
+    assert_eq!(
+        optical_depth_pressure(&ext, &p, &[1.0, 2.0], 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::BadLength)
+    );
+    assert_eq!(
+        optical_depth_pressure(&ext, &[1.0, 0.1, 10.0], &g, 2, 0, 1.0, &mut t, &mut d),
+        Err(Error::NotMonotonic)
+    );
     assert!(t.iter().all(|&v| v == canary) && d == [7, 7]);
 }
