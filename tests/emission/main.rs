@@ -398,58 +398,74 @@ fn jacobians_match_finite_differences() {
             flux_jacobian(&col, ang, scheme, None, &mut fb).unwrap();
             flux_jacobian(&col, ang, scheme, Some(&dbdt), &mut ft).unwrap();
             for k in 0..nl {
-                // ∂/∂T[k]: perturb the temperature of layer k (all wavenumbers)
-                let h = 1e-3 * temp[k];
-                let (mut tp, mut tm) = (temp.clone(), temp.clone());
-                tp[k] += h;
-                tm[k] -= h;
-                let (ip, im) = (mk(&bfor(&tp)), mk(&bfor(&tm)));
-                // ∂/∂B[k]: perturb B of layer k
+                // ∂/∂T[k]: perturb the temperature of layer k (all wavenumbers);
+                // central differences at h and h/2 combined by Richardson (error O(h⁴))
+                let fd_t = |h: f64| {
+                    let (mut tp, mut tm) = (temp.clone(), temp.clone());
+                    tp[k] += h;
+                    tm[k] -= h;
+                    let (ip, im) = (mk(&bfor(&tp)), mk(&bfor(&tm)));
+                    ip.iter()
+                        .zip(&im)
+                        .map(|(a, b)| (a - b) / (2.0 * h))
+                        .collect::<Vec<f64>>()
+                };
+                let h = 2e-3 * temp[k];
+                let (d1, d2) = (fd_t(h), fd_t(0.5 * h));
+                let fdt: Vec<f64> = d1
+                    .iter()
+                    .zip(&d2)
+                    .map(|(a, b)| (4.0 * b - a) / 3.0)
+                    .collect();
+                // ∂/∂B[k]: I is linear in B, so a central difference is exact up to rounding
                 let (mut bp, mut bm) = (bb.clone(), bb.clone());
                 for w in 0..nw {
-                    bp[k * nw + w] *= 1.0 + 1e-4;
-                    bm[k * nw + w] *= 1.0 - 1e-4;
+                    bp[k * nw + w] *= 1.0 + 1e-3;
+                    bm[k * nw + w] *= 1.0 - 1e-3;
                 }
                 let (jp, jm) = (mk(&bp), mk(&bm));
                 for w in 0..nw {
-                    let db = 2e-4 * bb[k * nw + w];
-                    let mut check = |got: f64, fd_t: f64, fd_b: f64, scale: f64, what: &str| {
-                        // relative to the largest derivative of that output (zeros exactly zero)
-                        let e = (got - fd_t).abs() / scale;
-                        let _ = fd_b;
+                    let db = 2e-3 * bb[k * nw + w];
+                    // 1e-6 relative, with a floor of 1e-10 of the output's largest
+                    // derivative (the rounding of the differences); zeros must be exact
+                    let mut check = |got: f64, fd: f64, scale: f64, what: &str| {
+                        if got == 0.0 || fd.abs() <= 1e-10 * scale {
+                            assert!(
+                                (got - fd).abs() <= 1e-10 * scale,
+                                "{what} {scheme:?} itop {itop} k {k} w {w}: {got} vs {fd}"
+                            );
+                            return;
+                        }
+                        let e = rel(got, fd);
                         worst = worst.max(e);
                         assert!(
                             e <= 1e-6,
-                            "{what} {scheme:?} itop {itop} k {k} w {w}: {got} vs {fd_t}"
+                            "{what} {scheme:?} itop {itop} k {k} w {w}: {got} vs {fd} ({e:e})"
                         );
                     };
-                    for j in 0..mu.len() {
+                    for j in 0..=mu.len() {
                         let o = j * nw + w;
-                        let idx = j * nl * nw + k * nw + w;
-                        let fdt = (ip[o] - im[o]) / (2.0 * h);
                         let fdb = (jp[o] - jm[o]) / db;
-                        let st = (0..nl)
-                            .map(|kk| jt[j * nl * nw + kk * nw + w].abs())
-                            .fold(0.0, f64::max);
-                        let sb = (0..nl)
-                            .map(|kk| jb[j * nl * nw + kk * nw + w].abs())
-                            .fold(0.0, f64::max);
-                        check(jt[idx], fdt, 0.0, st, "dI/dT");
-                        check(jb[idx], fdb, 0.0, sb, "dI/dB");
+                        let (gt, gb, st, sb) = if j < mu.len() {
+                            let at = |a: &[f64], kk: usize| a[j * nl * nw + kk * nw + w];
+                            let st = (0..nl).map(|kk| at(&jt, kk).abs()).fold(0.0, f64::max);
+                            let sb = (0..nl).map(|kk| at(&jb, kk).abs()).fold(0.0, f64::max);
+                            (at(&jt, k), at(&jb, k), st, sb)
+                        } else {
+                            let st = (0..nl).map(|kk| ft[kk * nw + w].abs()).fold(0.0, f64::max);
+                            let sb = (0..nl).map(|kk| fb[kk * nw + w].abs()).fold(0.0, f64::max);
+                            (ft[k * nw + w], fb[k * nw + w], st, sb)
+                        };
+                        let what = if j < mu.len() { "I" } else { "F" };
+                        check(gt, fdt[o], st, what);
+                        check(gb, fdb, sb, what);
                     }
-                    let o = mu.len() * nw + w;
-                    let fdt = (ip[o] - im[o]) / (2.0 * h);
-                    let fdb = (jp[o] - jm[o]) / db;
-                    let st = (0..nl).map(|kk| ft[kk * nw + w].abs()).fold(0.0, f64::max);
-                    let sb = (0..nl).map(|kk| fb[kk * nw + w].abs()).fold(0.0, f64::max);
-                    check(ft[k * nw + w], fdt, 0.0, st, "dF/dT");
-                    check(fb[k * nw + w], fdb, 0.0, sb, "dF/dB");
                 }
             }
         }
     }
     println!(
-        "Jacobians vs central differences: max error {worst:.2e} (relative to the largest entry)"
+        "Jacobians (dI/dB, dI/dT, dF/dB, dF/dT) vs central differences: max rel error {worst:.2e}"
     );
 }
 
