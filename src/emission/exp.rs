@@ -3,8 +3,8 @@
 //! Source: Cody & Waite argument reduction x = n ln2 + r, |r| ≤ ln2/2, with
 //! ln2 split in two parts; e^r by its Taylor polynomial to degree 13
 //! (truncation < 5e-18 relative) in Estrin's form; 2^n built from the bits.
-//! x < −708 gives 0 (true value < 3.3e-308: an absolute error below the
-//! smallest normal double, irrelevant to every sum it enters). Written with plain arithmetic, bit
+//! x < −708 is clamped and gives e^(−708) ≈ 3.3e-308 (absolute error below the
+//! smallest normal double, irrelevant to every sum it enters; no subnormals). Written with plain arithmetic, bit
 //! casts and selects only (no calls, no tables, no integer compares), so the
 //! compiler vectorises the loops that call it with baseline SSE2.
 //! Domain: x ≤ 0 (the kernels only need e^(−τ/μ)).
@@ -17,7 +17,7 @@ const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
 const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 /// 1.5 · 2^52: adding it rounds to an integer held in the low mantissa bits.
 const MAGIC: f64 = 6_755_399_441_055_744.0;
-/// Below this e^x < 3.3e-308 is returned as 0 (no subnormal results).
+/// Arguments below this are clamped to it (e^CUT ≈ 3.3e-308, no subnormal results).
 const CUT: f64 = -708.0;
 
 /// e^x for x ≤ 0 (see the module header).
@@ -47,12 +47,7 @@ pub(crate) fn exp_neg(x: f64) -> f64 {
     let p = s0 + s1 * r8;
     // 2^n from the integer held in t's mantissa (n ≥ −1022 after the clamp)
     let k = t.to_bits().wrapping_sub(MAGIC.to_bits());
-    let y = p * f64::from_bits(k.wrapping_add(1023) << 52);
-    if x < CUT {
-        0.0
-    } else {
-        y
-    }
+    p * f64::from_bits(k.wrapping_add(1023) << 52)
 }
 
 #[cfg(all(test, feature = "std"))]
@@ -71,8 +66,9 @@ mod tests {
         }
         assert!(worst <= 2.0, "exp_neg: {worst} ulp");
         assert_eq!(exp_neg(0.0), 1.0);
-        assert_eq!(exp_neg(-708.5), 0.0);
-        assert_eq!(exp_neg(-1e300), 0.0);
-        assert_eq!(exp_neg(f64::NEG_INFINITY), 0.0);
+        for x in [-708.5, -1e300, f64::NEG_INFINITY] {
+            let y = exp_neg(x);
+            assert!(y.is_normal() && y < 3.4e-308, "{x}: {y}");
+        }
     }
 }

@@ -12,7 +12,7 @@
 //!
 //! Accuracy (tests/emission): isothermal columns give π B to 1e-13 by every
 //! angle set and by E3; Gauss–Legendre LINEAR fluxes converge to the E3 flux.
-use super::plane_parallel::{block_intensity, check_mu, Column, RtScheme, BLK};
+use super::plane_parallel::{block_intensities, check_mu, Column, RtScheme, BLK};
 use super::quadrature::{gauss_legendre_mu, pyratbay_angles, MAX_GAUSS_ORDER, PYRATBAY_NANGLES};
 use crate::error::{ensure_finite, ensure_len, Error};
 use crate::Result;
@@ -104,7 +104,6 @@ pub fn flux(col: &Column, angles: Angles, scheme: RtScheme, out: &mut [f64]) -> 
     ensure_len(out.len(), col.nwave)?;
     let (mu, w) = angle_at(&angles, &mb, &wb, n);
     let nw = col.nwave;
-    let mut res = [0.0f64; BLK];
     let mut w0 = 0;
     while w0 < nw {
         let m = BLK.min(nw - w0);
@@ -112,12 +111,12 @@ pub fn flux(col: &Column, angles: Angles, scheme: RtScheme, out: &mut [f64]) -> 
         for v in o.iter_mut() {
             *v = 0.0;
         }
-        for (&mj, &wj) in mu.iter().zip(w) {
-            block_intensity(col, nl, mj, scheme, w0, m, &mut res);
-            for (v, &r) in o.iter_mut().zip(&res[..m]) {
+        block_intensities(col, nl, mu, scheme, w0, m, |j, r| {
+            let wj = w[j];
+            for (v, &r) in o.iter_mut().zip(r) {
                 *v += wj * r;
             }
-        }
+        });
         w0 += m;
     }
     Ok(())

@@ -4,17 +4,23 @@
 //!
 //! Schemes:
 //! - [`RtScheme::Trapezoid`]: Pyrat Bay 2.x `_trapezoid.intensity` in meaning:
-//!   I = B\[L\] e^(−τ\[L\]/μ) − Σ_{k=itop}^{L−1} ½ (B\[k\] + B\[k+1\]) (e^(−τ\[k+1\]/μ) − e^(−τ\[k\]/μ)),
-//!   L = ideep; when L − itop = 1 the intensity is B\[L\] (Pyrat Bay's one-layer case).
-//! - [`RtScheme::Linear`]: B linear in τ inside each layer, integrated exactly.
-//!   With e_k = e^(−τ\[k\]/μ), Δ = (τ\[k+1\] − τ\[k\])/μ and
-//!   G_k = (e_k − e_{k+1})/Δ − e_{k+1} = e_k (1 − (1 + Δ) e^(−Δ))/Δ, layer k gives
-//!   B\[k\] (e_k − e_{k+1} − G_k) + B\[k+1\] G_k, plus B\[L\] e_L at the bottom.
-//!   For Δ < 0.05 G_k = e_k Σ_{n≥2} (−1)ⁿ (n−1) Δ^(n−1)/n! (8 terms) replaces the
-//!   cancelling form; Δ = 0 gives G = 0; thick layers need nothing special.
+//!   I = B\[L\] e_L − Σ_{k=itop}^{L−1} ½ (B\[k\] + B\[k+1\]) (e_{k+1} − e_k),
+//!   e_k = e^(−τ\[k\]/μ), L = ideep; when L − itop = 1 the intensity is B\[L\]
+//!   (Pyrat Bay's one-layer case).
+//! - [`RtScheme::Linear`]: B linear in τ inside each layer, integrated exactly:
+//!   layer k gives B\[k\] (e_k − e_{k+1} − G_k) + B\[k+1\] G_k with Δ = (τ\[k+1\] − τ\[k\])/μ
+//!   and G_k = (e_k − e_{k+1})/Δ − e_{k+1}, plus B\[L\] e_L at the bottom.
 //!   For B = a + bτ with the boundary at τ_b: I = a + bμ (1 − e^(−τ_b/μ)) when τ\[itop\] = 0.
 //!
-//! Method: wavenumber blocks of 128 on the stack, layers outer, wavenumbers
+//! Both are evaluated after summation by parts, which removes the bottom term:
+//! I = B\[itop\] e_itop + Σ_{k<L} (B\[k+1\] − B\[k\]) Q_k, with TRAPEZOID
+//! Q_k = ½ (e_k + e_{k+1}) and LINEAR Q_k = (e_k − e_{k+1})/Δ = e_k (1 − e^(−Δ))/Δ.
+//! An isothermal column then gives B e_itop exactly, a linear source
+//! a e_itop + bμ (e_itop − e_L) up to rounding, at any spacing. For Δ < 0.05 the
+//! LINEAR Q_k uses the series of (1 − e^(−Δ))/Δ (9 terms) instead of the
+//! cancelling quotient (Δ = 0 gives Q = e_k); thick layers need nothing special.
+//!
+//! Method: wavenumber blocks of 64 on the stack, layers outer, wavenumbers
 //! inner and contiguous; exponentials by a vectorisable e^x (`exp.rs`).
 //! τ is used as given (measured from the observer; normally τ\[itop\] = 0).
 //! Accuracy (tests/emission): TRAPEZOID equals Pyrat Bay 2.1.2 to ≤ 1e-12
@@ -188,7 +194,7 @@ pub(crate) fn g_series(d: f64) -> f64 {
 /// Threshold of Δ below which the series of G is used.
 pub(crate) const G_SERIES_MAX: f64 = 0.05;
 
-/// Intensities at cosine `mu` of wavenumbers w0..w0+n (n ≤ BLK) into `res[..n]`.
+/// Intensities at the cosine `mu` of wavenumbers w0..w0+n (n ≤ BLK) into `res[..n]`.
 pub(crate) fn block_intensity(
     col: &Column,
     nl: usize,
@@ -203,7 +209,7 @@ pub(crate) fn block_intensity(
     let inv = 1.0 / mu;
     let mut lastf = [0.0f64; BLK];
     let mut eprev = [0.0f64; BLK];
-    let mut elast = [0.0f64; BLK];
+    let mut ecur = [0.0f64; BLK];
     let mut acc = [0.0f64; BLK];
     let mut kmax = itop;
     for i in 0..n {
@@ -212,56 +218,100 @@ pub(crate) fn block_intensity(
         lastf[i] = l as f64;
     }
     let t0 = &col.tau[itop * nw + w0..][..n];
-    for i in 0..n {
-        eprev[i] = exp_neg(-t0[i] * inv);
-        elast[i] = eprev[i];
-    }
+    exp_row(t0, inv, &mut eprev[..n]);
+    let etop = eprev;
+    // Both schemes in telescoped form (summation by parts of the bottom term):
+    // I = B[itop] e_itop + Σ_{k<L} (B[k+1] − B[k]) Q_k, with
+    // TRAPEZOID Q_k = ½ (e_k + e_{k+1}) and LINEAR Q_k = (e_k − e_{k+1})/Δ_k.
+    // The exponentials of a row are a loop of their own: LLVM's cost model
+    // vectorises it alone but not fused with the accumulation.
     for k in itop..kmax.min(nl - 1) {
         let kf = k as f64;
         let ta = &col.tau[k * nw + w0..][..n];
         let tb = &col.tau[(k + 1) * nw + w0..][..n];
         let ba = &col.bbody[k * nw + w0..][..n];
         let bb = &col.bbody[(k + 1) * nw + w0..][..n];
-        let (lastf, eprev, elast, acc) =
-            (&lastf[..n], &mut eprev[..n], &mut elast[..n], &mut acc[..n]);
+        let (lastf, eprev, ecur, acc) =
+            (&lastf[..n], &mut eprev[..n], &mut ecur[..n], &mut acc[..n]);
+        exp_row(tb, inv, ecur);
+        let rows = acc
+            .iter_mut()
+            .zip(lastf)
+            .zip(ba.iter().zip(bb))
+            .zip(eprev.iter().zip(ecur.iter()));
         match scheme {
             RtScheme::Trapezoid => {
-                for i in 0..n {
-                    let e = exp_neg(-tb[i] * inv);
-                    let term = 0.5 * (ba[i] + bb[i]) * (e - eprev[i]);
-                    let active = kf < lastf[i];
-                    acc[i] -= if active { term } else { 0.0 };
-                    elast[i] = if kf + 1.0 == lastf[i] { e } else { elast[i] };
-                    eprev[i] = e;
+                for (((a, &l), (&b0, &b1)), (&e0, &e1)) in rows {
+                    let db = if kf < l { b1 - b0 } else { 0.0 };
+                    *a += db * (e0 + e1);
                 }
             }
             RtScheme::Linear => {
-                for i in 0..n {
-                    let e = exp_neg(-tb[i] * inv);
-                    let d = (tb[i] - ta[i]) * inv;
-                    let diff = eprev[i] - e;
-                    let g = if d < G_SERIES_MAX {
-                        eprev[i] * g_series(d)
+                for ((((a, &l), (&b0, &b1)), (&e0, &e1)), (&t0, &t1)) in rows.zip(ta.iter().zip(tb))
+                {
+                    let db = if kf < l { b1 - b0 } else { 0.0 };
+                    let d = (t1 - t0) * inv;
+                    let q = if d < G_SERIES_MAX {
+                        e0 * phi_series(d)
                     } else {
-                        diff / d - e
+                        (e0 - e1) / d
                     };
-                    let term = ba[i] * (diff - g) + bb[i] * g;
-                    let active = kf < lastf[i];
-                    acc[i] += if active { term } else { 0.0 };
-                    elast[i] = if kf + 1.0 == lastf[i] { e } else { elast[i] };
-                    eprev[i] = e;
+                    *a += db * q;
                 }
             }
         }
+        eprev.copy_from_slice(ecur);
     }
+    let bt = &col.bbody[itop * nw + w0..][..n];
     for i in 0..n {
         let l = col.last(w0 + i);
-        let bl = col.bbody[l * nw + w0 + i];
+        let top = bt[i] * etop[i];
         res[i] = match scheme {
-            RtScheme::Trapezoid if l == itop + 1 => bl,
-            _ => bl * elast[i] + acc[i],
+            RtScheme::Trapezoid if l == itop + 1 => col.bbody[l * nw + w0 + i],
+            RtScheme::Trapezoid => top + 0.5 * acc[i],
+            RtScheme::Linear => top + acc[i],
         };
     }
+}
+
+/// out[i] = e^(−tau[i] · inv).
+#[inline(always)]
+fn exp_row(tau: &[f64], inv: f64, out: &mut [f64]) {
+    for (o, &t) in out.iter_mut().zip(tau) {
+        *o = exp_neg(-t * inv);
+    }
+}
+
+/// Calls `sink(j, I_j)` for every cosine of `mu` with the intensities of the
+/// wavenumbers w0..w0+n.
+pub(crate) fn block_intensities(
+    col: &Column,
+    nl: usize,
+    mu: &[f64],
+    scheme: RtScheme,
+    w0: usize,
+    n: usize,
+    mut sink: impl FnMut(usize, &[f64]),
+) {
+    let mut res = [0.0f64; BLK];
+    for (j, &m) in mu.iter().enumerate() {
+        block_intensity(col, nl, m, scheme, w0, n, &mut res);
+        sink(j, &res[..n]);
+    }
+}
+
+/// (1 − e^(−Δ))/Δ by its series, for Δ < 0.05 (9 terms, truncation < 1e-18).
+#[inline(always)]
+pub(crate) fn phi_series(d: f64) -> f64 {
+    let mut p = 1.0 / 362_880.0;
+    p = p * d - 1.0 / 40_320.0;
+    p = p * d + 1.0 / 5_040.0;
+    p = p * d - 1.0 / 720.0;
+    p = p * d + 1.0 / 120.0;
+    p = p * d - 1.0 / 24.0;
+    p = p * d + 1.0 / 6.0;
+    p = p * d - 0.5;
+    p * d + 1.0
 }
 
 /// Emergent intensity at the cosines `mu` (each in (0, 1]) of the column
@@ -290,14 +340,12 @@ pub fn intensity(col: &Column, mu: &[f64], scheme: RtScheme, out: &mut [f64]) ->
         mu.len().checked_mul(col.nwave).ok_or(Error::BadLength)?,
     )?;
     let nw = col.nwave;
-    let mut res = [0.0f64; BLK];
     let mut w0 = 0;
     while w0 < nw {
         let n = BLK.min(nw - w0);
-        for (j, &m) in mu.iter().enumerate() {
-            block_intensity(col, nl, m, scheme, w0, n, &mut res);
-            out[j * nw + w0..][..n].copy_from_slice(&res[..n]);
-        }
+        block_intensities(col, nl, mu, scheme, w0, n, |j, r| {
+            out[j * nw + w0..][..n].copy_from_slice(r);
+        });
         w0 += n;
     }
     Ok(())
