@@ -209,7 +209,6 @@ pub(crate) fn block_intensity(
     let inv = 1.0 / mu;
     let mut lastf = [0.0f64; BLK];
     let mut eprev = [0.0f64; BLK];
-    let mut ecur = [0.0f64; BLK];
     let mut acc = [0.0f64; BLK];
     let mut kmax = itop;
     for i in 0..n {
@@ -223,44 +222,37 @@ pub(crate) fn block_intensity(
     // Both schemes in telescoped form (summation by parts of the bottom term):
     // I = B[itop] e_itop + Σ_{k<L} (B[k+1] − B[k]) Q_k, with
     // TRAPEZOID Q_k = ½ (e_k + e_{k+1}) and LINEAR Q_k = (e_k − e_{k+1})/Δ_k.
-    // The exponentials of a row are a loop of their own: LLVM's cost model
-    // vectorises it alone but not fused with the accumulation.
     for k in itop..kmax.min(nl - 1) {
         let kf = k as f64;
         let ta = &col.tau[k * nw + w0..][..n];
         let tb = &col.tau[(k + 1) * nw + w0..][..n];
         let ba = &col.bbody[k * nw + w0..][..n];
         let bb = &col.bbody[(k + 1) * nw + w0..][..n];
-        let (lastf, eprev, ecur, acc) =
-            (&lastf[..n], &mut eprev[..n], &mut ecur[..n], &mut acc[..n]);
-        exp_row(tb, inv, ecur);
-        let rows = acc
-            .iter_mut()
-            .zip(lastf)
-            .zip(ba.iter().zip(bb))
-            .zip(eprev.iter().zip(ecur.iter()));
+        let (lastf, eprev, acc) = (&lastf[..n], &mut eprev[..n], &mut acc[..n]);
         match scheme {
             RtScheme::Trapezoid => {
-                for (((a, &l), (&b0, &b1)), (&e0, &e1)) in rows {
-                    let db = if kf < l { b1 - b0 } else { 0.0 };
-                    *a += db * (e0 + e1);
+                for i in 0..n {
+                    let e = exp_neg(-tb[i] * inv);
+                    let term = (bb[i] - ba[i]) * (eprev[i] + e);
+                    acc[i] += if kf < lastf[i] { term } else { 0.0 };
+                    eprev[i] = e;
                 }
             }
             RtScheme::Linear => {
-                for ((((a, &l), (&b0, &b1)), (&e0, &e1)), (&t0, &t1)) in rows.zip(ta.iter().zip(tb))
-                {
-                    let db = if kf < l { b1 - b0 } else { 0.0 };
-                    let d = (t1 - t0) * inv;
+                for i in 0..n {
+                    let e = exp_neg(-tb[i] * inv);
+                    let d = (tb[i] - ta[i]) * inv;
                     let q = if d < G_SERIES_MAX {
-                        e0 * phi_series(d)
+                        eprev[i] * phi_series(d)
                     } else {
-                        (e0 - e1) / d
+                        (eprev[i] - e) / d
                     };
-                    *a += db * q;
+                    let term = (bb[i] - ba[i]) * q;
+                    acc[i] += if kf < lastf[i] { term } else { 0.0 };
+                    eprev[i] = e;
                 }
             }
         }
-        eprev.copy_from_slice(ecur);
     }
     let bt = &col.bbody[itop * nw + w0..][..n];
     for i in 0..n {
