@@ -61,15 +61,16 @@ fn check_values(xs: &[f64]) -> Result<()> {
     }
 }
 
-/// Cumulates `tau` and `ideep` once the per-layer increments are known; `inc(k, row)`
-/// writes the increment between layers k − 1 and k into `row`.
-fn cumulate(
+/// Cumulates `tau` and `ideep`: row k is `step(k, τ[k−1], a, b)` element by
+/// element, with a, b the opacities of layers k − 1 and k from `src`.
+fn cumulate<'s>(
     tau: &mut [f64],
     nwave: usize,
     itop: usize,
     tau_max: f64,
     ideep: &mut [i32],
-    inc: impl Fn(usize, &mut [f64], &[f64]),
+    src: &'s [f64],
+    step: impl Fn(usize, f64, f64, f64) -> f64,
 ) {
     let nlayers = tau.len() / nwave;
     let last = (nlayers - 1) as i32;
@@ -83,13 +84,18 @@ fn cumulate(
         let (above, below) = tau.split_at_mut(k * nwave);
         let prev = &above[(k - 1) * nwave..];
         let row = &mut below[..nwave];
-        inc(k, row, prev);
+        let s0 = &src[(k - 1) * nwave..k * nwave];
+        let s1 = &src[k * nwave..(k + 1) * nwave];
         let kk = k as i32;
-        for (t, d) in row.iter().zip(ideep.iter_mut()) {
-            // first crossing only: ideep is still nlayers - 1 before it
-            if *t >= tau_max && *d == last {
-                *d = kk;
-            }
+        for (((t, d), &p), (&a, &b)) in row
+            .iter_mut()
+            .zip(ideep.iter_mut())
+            .zip(prev)
+            .zip(s0.iter().zip(s1))
+        {
+            *t = step(k, p, a, b);
+            // first crossing only: ideep is still nlayers − 1 before it
+            *d = if *t >= tau_max && *d == last { kk } else { *d };
         }
     }
 }
@@ -137,14 +143,15 @@ pub fn optical_depth(
     if altitude.windows(2).any(|w| w[1] >= w[0]) {
         return Err(Error::NotMonotonic);
     }
-    cumulate(tau, nwave, itop, tau_max, ideep, |k, row, prev| {
-        let dz = altitude[k - 1] - altitude[k];
-        let e0 = &extinction[(k - 1) * nwave..k * nwave];
-        let e1 = &extinction[k * nwave..(k + 1) * nwave];
-        for (((t, &p), &a), &b) in row.iter_mut().zip(prev).zip(e0).zip(e1) {
-            *t = p + 0.5 * (a + b) * dz;
-        }
-    });
+    cumulate(
+        tau,
+        nwave,
+        itop,
+        tau_max,
+        ideep,
+        extinction,
+        |k, p, a, b| p + 0.5 * (a + b) * (altitude[k - 1] - altitude[k]),
+    );
     Ok(())
 }
 
@@ -198,14 +205,9 @@ pub fn optical_depth_pressure(
             gravity[k]
         }
     };
-    cumulate(tau, nwave, itop, tau_max, ideep, |k, row, prev| {
+    cumulate(tau, nwave, itop, tau_max, ideep, kappa, |k, p, a, b| {
         let dp = BARYE_PER_BAR * (pressure[k] - pressure[k - 1]);
-        let (c0, c1) = (0.5 * dp / g(k - 1), 0.5 * dp / g(k));
-        let k0 = &kappa[(k - 1) * nwave..k * nwave];
-        let k1 = &kappa[k * nwave..(k + 1) * nwave];
-        for (((t, &p), &a), &b) in row.iter_mut().zip(prev).zip(k0).zip(k1) {
-            *t = p + (c0 * a + c1 * b);
-        }
+        p + (0.5 * dp / g(k - 1) * a + 0.5 * dp / g(k) * b)
     });
     Ok(())
 }
