@@ -63,13 +63,13 @@ fn check_values(xs: &[f64]) -> Result<()> {
 
 /// Cumulates `tau` and `ideep`: row k is `step(k, τ[k−1], a, b)` element by
 /// element, with a, b the opacities of layers k − 1 and k from `src`.
-fn cumulate<'s>(
+fn cumulate(
     tau: &mut [f64],
     nwave: usize,
     itop: usize,
     tau_max: f64,
     ideep: &mut [i32],
-    src: &'s [f64],
+    src: &[f64],
     step: impl Fn(usize, f64, f64, f64) -> f64,
 ) {
     let nlayers = tau.len() / nwave;
