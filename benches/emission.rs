@@ -59,21 +59,8 @@ fn bench(c: &mut Criterion) {
     let mut out = vec![0.0; mu.len() * NW];
     let mut g = c.benchmark_group("emission");
     g.sample_size(10);
-    g.bench_function("optical_depth", |b| {
-        b.iter(|| {
-            optical_depth(
-                black_box(&ext),
-                &alt,
-                NW,
-                0,
-                20.0,
-                &mut tau.clone(),
-                &mut ideep.clone(),
-            )
-        })
-    });
     let (mut t2, mut d2) = (tau.clone(), ideep.clone());
-    g.bench_function("optical_depth_noclone", |b| {
+    g.bench_function("optical_depth", |b| {
         b.iter(|| optical_depth(black_box(&ext), &alt, NW, 0, 20.0, &mut t2, &mut d2))
     });
     g.bench_function("intensity_trapezoid_5mu", |b| {
