@@ -134,24 +134,31 @@ impl<'a> Column<'a> {
             }
         }
         let kmax = (0..nw).map(|w| self.last(w)).max().unwrap_or(0);
-        // finiteness of the used rows (below ideep only when another column uses them)
-        let mut finite = true;
+        // the used rows only (itop..=ideep[w] of each wavenumber), one pass
+        let mut nonfinite = false;
         let mut negative = false;
         let mut decreasing = false;
         for k in self.itop..=kmax {
             let t = &self.tau[k * nw..(k + 1) * nw];
             let b = &self.bbody[k * nw..(k + 1) * nw];
-            for w in 0..nw {
-                if k <= self.last(w) {
-                    finite &= t[w].is_finite() && b[w].is_finite();
-                    if k == self.itop {
-                        negative |= t[w] < 0.0;
-                    } else {
-                        decreasing |= t[w] < self.tau[(k - 1) * nw + w];
-                    }
-                }
+            let prev = if k == self.itop {
+                t
+            } else {
+                &self.tau[(k - 1) * nw..k * nw]
+            };
+            let kk = k as i32;
+            for (w, ((&tv, &bv), &pv)) in t.iter().zip(b).zip(prev).enumerate() {
+                // loop-invariant match: unswitched by the compiler
+                let on = match self.ideep {
+                    Some(d) => d.get(w).is_some_and(|&v| kk <= v),
+                    None => true,
+                };
+                nonfinite |= on & !(tv.is_finite() & bv.is_finite());
+                decreasing |= on & (tv < pv);
+                negative |= on & (tv < 0.0);
             }
         }
+        let finite = !nonfinite;
         if !finite {
             return Err(Error::NonFinite);
         }
