@@ -90,7 +90,9 @@ fn pyratbay_parity() {
     rt_ideep[0] = itop as i32 + 1;
     rt_ideep[1] = itop as i32;
     rt_ideep[2] = nl as i32 - 1;
-    let mu = [1.0, 0.8, 0.5, 0.3, 0.17364817766693041];
+    // Pyrat Bay's default angles and one more (μ = 0.3)
+    let (pbm, _) = pyratbay_angles();
+    let mu = [pbm[0], pbm[1], pbm[2], pbm[3], pbm[4], 0.3];
     write_table(&dir.join("rt_tau.txt"), &rows(&tau, nw));
     write_table(&dir.join("rt_bb.txt"), &rows(&bb, nw));
     write_table(
@@ -153,6 +155,16 @@ fn pyratbay_parity() {
             pb_ang[1][j]
         );
     }
+    // flux with Pyrat Bay's angles = Σ_j W_j I_j of Pyrat Bay's intensities (its `spec.spectrum`)
+    let mut f = vec![0.0; nw];
+    flux(&col, Angles::PyratBay, RtScheme::Trapezoid, &mut f).unwrap();
+    let mut worst = 0f64;
+    for w in 0..nw {
+        let want: f64 = (0..5).map(|j| pb_ang[1][j] * pb_int[j][w]).sum();
+        worst = worst.max(rel(f[w], want));
+    }
+    println!("flux (Pyrat Bay angles, TRAPEZOID): max rel diff {worst:.2e} vs Pyrat Bay's Σ W I");
+    assert!(worst <= 1e-12, "flux rel {worst:e}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
