@@ -147,16 +147,28 @@ impl<'a> Column<'a> {
                 &self.tau[(k - 1) * nw..k * nw]
             };
             let kk = k as i32;
-            for (w, ((&tv, &bv), &pv)) in t.iter().zip(b).zip(prev).enumerate() {
-                // loop-invariant match: unswitched by the compiler
-                let on = match self.ideep {
-                    Some(d) => d.get(w).is_some_and(|&v| kk <= v),
-                    None => true,
-                };
-                nonfinite |= on & !(tv.is_finite() & bv.is_finite());
-                decreasing |= on & (tv < pv);
-                negative |= on & (tv < 0.0);
+            let rows = t.iter().zip(b).zip(prev);
+            let (mut nf, mut dec, mut neg) = (false, false, false);
+            match self.ideep {
+                Some(d) => {
+                    for (((&tv, &bv), &pv), &dv) in rows.zip(d) {
+                        let on = kk <= dv;
+                        nf |= on & !((tv.abs() < f64::INFINITY) & (bv.abs() < f64::INFINITY));
+                        dec |= on & (tv < pv);
+                        neg |= on & (tv < 0.0);
+                    }
+                }
+                None => {
+                    for ((&tv, &bv), &pv) in rows {
+                        nf |= !((tv.abs() < f64::INFINITY) & (bv.abs() < f64::INFINITY));
+                        dec |= tv < pv;
+                        neg |= tv < 0.0;
+                    }
+                }
             }
+            nonfinite |= nf;
+            decreasing |= dec;
+            negative |= neg;
         }
         let finite = !nonfinite;
         if !finite {
