@@ -1,8 +1,8 @@
 //! A vectorisable `e^x` for the emission kernels (private).
 //!
 //! Source: Cody & Waite argument reduction x = n ln2 + r, |r| ≤ ln2/2, with
-//! ln2 split in two parts; e^r by its Taylor polynomial to degree 13
-//! (truncation < 5e-18 relative) in Estrin's form; 2^n built from the bits.
+//! ln2 split in two parts; e^r by a degree-11 near-minimax polynomial
+//! (Chebyshev interpolant, 8.5e-18 relative) in Estrin's form; 2^n built from the bits.
 //! x < −708 is clamped and gives e^(−708) ≈ 3.3e-308 (absolute error below the
 //! smallest normal double, irrelevant to every sum it enters; no subnormals). Written with plain arithmetic, bit
 //! casts and selects only (no calls, no tables, no integer compares), so the
@@ -20,6 +20,21 @@ const MAGIC: f64 = 6_755_399_441_055_744.0;
 /// Arguments below this are clamped to it (e^CUT ≈ 3.3e-308, no subnormal results).
 const CUT: f64 = -708.0;
 
+/// Coefficients A2..A11 of e^r: the degree-11 interpolant of e^r = 1 + r q(r)
+/// at the Chebyshev nodes of |r| ≤ 1.0001 ln2/2 (mpmath, 40 digits), rounded.
+const A: [f64; 10] = [
+    0.500_000_000_000_000_6,
+    0.166_666_666_666_666_7,
+    0.041_666_666_666_573_066,
+    0.008_333_333_333_326_136,
+    0.001_388_888_893_251_478,
+    0.000_198_412_698_748_206_27,
+    2.480_150_431_378_554e-5,
+    2.755_725_540_020_642_2e-6,
+    2.762_637_106_569_635_4e-7,
+    2.510_521_700_472_074_5e-8,
+];
+
 /// e^x for x ≤ 0 (see the module header).
 #[inline(always)]
 pub(crate) fn exp_neg(x: f64) -> f64 {
@@ -27,24 +42,22 @@ pub(crate) fn exp_neg(x: f64) -> f64 {
     let t = xc * LOG2E + MAGIC;
     let nf = t - MAGIC;
     let r = (xc - nf * LN2_HI) - nf * LN2_LO;
-    // Taylor polynomial of e^r to degree 13 in Estrin's form (short
-    // dependency chains: the loops are latency-bound with Horner's form).
+    // e^r ≈ 1 + r + A2 r² + … + A11 r¹¹ (near-minimax on |r| ≤ ln2/2, relative
+    // error 8.5e-18) in Estrin's form: short dependency chains, since the
+    // loops are latency- and port-bound.
     let r2 = r * r;
     let r4 = r2 * r2;
     let r8 = r4 * r4;
     let p01 = 1.0 + r;
-    let p23 = 0.5 + r * (1.0 / 6.0);
-    let p45 = 1.0 / 24.0 + r * (1.0 / 120.0);
-    let p67 = 1.0 / 720.0 + r * (1.0 / 5_040.0);
-    let p89 = 1.0 / 40_320.0 + r * (1.0 / 362_880.0);
-    let p1011 = 1.0 / 3_628_800.0 + r * (1.0 / 39_916_800.0);
-    let p1213 = 1.0 / 479_001_600.0 + r * (1.0 / 6_227_020_800.0);
+    let p23 = A[0] + r * A[1];
+    let p45 = A[2] + r * A[3];
+    let p67 = A[4] + r * A[5];
+    let p89 = A[6] + r * A[7];
+    let p1011 = A[8] + r * A[9];
     let q0 = p01 + p23 * r2;
     let q1 = p45 + p67 * r2;
     let q2 = p89 + p1011 * r2;
-    let s0 = q0 + q1 * r4;
-    let s1 = q2 + p1213 * r4;
-    let p = s0 + s1 * r8;
+    let p = (q0 + q1 * r4) + q2 * r8;
     // 2^n from the integer held in t's mantissa (n ≥ −1022 after the clamp)
     let k = t.to_bits().wrapping_sub(MAGIC.to_bits());
     p * f64::from_bits(k.wrapping_add(1023) << 52)
@@ -64,6 +77,7 @@ mod tests {
             let ulp = f64::EPSILON * want;
             worst = worst.max((got - want).abs() / ulp);
         }
+        println!("exp_neg: max {worst:.2} ulp (of f64::EPSILON · e^x) vs f64::exp");
         assert!(worst <= 2.0, "exp_neg: {worst} ulp");
         assert_eq!(exp_neg(0.0), 1.0);
         for x in [-708.5, -1e300, f64::NEG_INFINITY] {
