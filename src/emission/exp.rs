@@ -21,7 +21,8 @@ const MAGIC: f64 = 6_755_399_441_055_744.0;
 const CUT: f64 = -708.0;
 
 /// Coefficients A2..A11 of e^r: the degree-11 interpolant of e^r = 1 + r q(r)
-/// at the Chebyshev nodes of |r| ≤ 1.0001 ln2/2 (mpmath, 40 digits), rounded.
+/// at the Chebyshev nodes of |r| ≤ 1.0001 ln2/2 (mpmath, 40 digits), rounded;
+/// generator: tests/emission/exp_coefficients.py.
 const A: [f64; 10] = [
     0.500_000_000_000_000_6,
     0.166_666_666_666_666_7,
