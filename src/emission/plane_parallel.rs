@@ -147,6 +147,8 @@ impl<'a> Column<'a> {
                 &self.tau[(k - 1) * nw..k * nw]
             };
             let kk = k as i32;
+            // τ < 0 below itop is also a decrease: reported as NotMonotonic
+            let top = k == self.itop;
             let rows = t.iter().zip(b).zip(prev);
             let (mut nf, mut dec, mut neg) = (false, false, false);
             match self.ideep {
@@ -155,14 +157,14 @@ impl<'a> Column<'a> {
                         let on = kk <= dv;
                         nf |= on & !((tv.abs() < f64::INFINITY) & (bv.abs() < f64::INFINITY));
                         dec |= on & (tv < pv);
-                        neg |= on & (tv < 0.0);
+                        neg |= on & top & (tv < 0.0);
                     }
                 }
                 None => {
                     for ((&tv, &bv), &pv) in rows {
                         nf |= !((tv.abs() < f64::INFINITY) & (bv.abs() < f64::INFINITY));
                         dec |= tv < pv;
-                        neg |= tv < 0.0;
+                        neg |= top & (tv < 0.0);
                     }
                 }
             }

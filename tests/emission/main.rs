@@ -639,6 +639,16 @@ fn bad_input_each_has_its_status_and_leaves_outputs_untouched() {
     let inf = [0.0, 0.0, 1.0, 2.0, 3.0, f64::INFINITY];
     check(Column { tau: &dec, ..ok }, &mu, Error::NotMonotonic);
     check(Column { tau: &neg, ..ok }, &mu, Error::Domain);
+    // negative below itop is a decrease with depth
+    let negdeep = [0.0, 0.0, 1.0, 2.0, -1.0, 4.0];
+    check(
+        Column {
+            tau: &negdeep,
+            ..ok
+        },
+        &mu,
+        Error::NotMonotonic,
+    );
     check(Column { tau: &nan, ..ok }, &mu, Error::NonFinite);
     check(Column { bbody: &inf, ..ok }, &mu, Error::NonFinite);
     check(ok, &[1.0, 0.0], Error::Domain);
