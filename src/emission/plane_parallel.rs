@@ -16,8 +16,8 @@
 //! I = B\[itop\] e_itop + Σ_{k<L} (B\[k+1\] − B\[k\]) Q_k, with TRAPEZOID
 //! Q_k = ½ (e_k + e_{k+1}) and LINEAR Q_k = (e_k − e_{k+1})/Δ = e_k (1 − e^(−Δ))/Δ.
 //! An isothermal column then gives B e_itop exactly, a linear source
-//! a e_itop + bμ (e_itop − e_L) up to rounding, at any spacing. For Δ < 0.05 the
-//! LINEAR Q_k uses the series of (1 − e^(−Δ))/Δ (9 terms) instead of the
+//! a e_itop + bμ (e_itop − e_L) up to rounding, at any spacing. For Δ < 0.02 the
+//! LINEAR Q_k uses the series of (1 − e^(−Δ))/Δ (7 terms) instead of the
 //! cancelling quotient (Δ = 0 gives Q = e_k); thick layers need nothing special.
 //!
 //! Method: wavenumber blocks of 64 on the stack, layers outer, wavenumbers
@@ -263,7 +263,7 @@ pub(crate) fn block_intensity(
                 for i in 0..n {
                     let e = exp_neg(-tb[i] * inv);
                     let d = (tb[i] - ta[i]) * inv;
-                    let q = if d < G_SERIES_MAX {
+                    let q = if d < PHI_SERIES_MAX {
                         eprev[i] * phi_series(d)
                     } else {
                         (eprev[i] - e) / d
@@ -313,12 +313,14 @@ pub(crate) fn block_intensities(
     }
 }
 
-/// (1 − e^(−Δ))/Δ by its series, for Δ < 0.05 (9 terms, truncation < 1e-18).
+/// Threshold of Δ below which the series of Q/e_k = (1 − e^(−Δ))/Δ is used
+/// (there the quotient form would lose up to 2ε/Δ ≈ 2e-14 relatively).
+pub(crate) const PHI_SERIES_MAX: f64 = 0.02;
+
+/// (1 − e^(−Δ))/Δ by its series, for Δ < 0.02 (7 terms, truncation < 4e-17).
 #[inline(always)]
 pub(crate) fn phi_series(d: f64) -> f64 {
-    let mut p = 1.0 / 362_880.0;
-    p = p * d - 1.0 / 40_320.0;
-    p = p * d + 1.0 / 5_040.0;
+    let mut p = 1.0 / 5_040.0;
     p = p * d - 1.0 / 720.0;
     p = p * d + 1.0 / 120.0;
     p = p * d - 1.0 / 24.0;
