@@ -18,6 +18,10 @@ module respect
   integer(c_int), parameter, public :: RESPECT_VERSION_PATCH = 0
   integer(c_int), parameter, public :: RESPECT_MADHU_RAW = 0
   integer(c_int), parameter, public :: RESPECT_MADHU_SMOOTH = 1
+  integer(c_int), parameter, public :: RESPECT_RT_TRAPEZOID = 0
+  integer(c_int), parameter, public :: RESPECT_RT_LINEAR = 1
+  integer(c_int), parameter, public :: RESPECT_MAX_GAUSS_ORDER = 64
+  integer(c_int), parameter, public :: RESPECT_PYRATBAY_NANGLES = 5
   integer(c_int), parameter, public :: RESPECT_CRITERION_BIC = 0
   integer(c_int), parameter, public :: RESPECT_CRITERION_AIC = 1
   integer(c_int), parameter, public :: RESPECT_OK = 0
@@ -45,6 +49,17 @@ module respect
   public :: respect_tp_isothermal_jacobian
   public :: respect_disk_weights
   public :: respect_disk_flux_nodes
+  public :: respect_optical_depth
+  public :: respect_optical_depth_pressure
+  public :: respect_intensity
+  public :: respect_flux
+  public :: respect_flux_gauss
+  public :: respect_flux_e3
+  public :: respect_gauss_legendre_mu
+  public :: respect_pyratbay_angles
+  public :: respect_cloud_deck
+  public :: respect_intensity_jacobian
+  public :: respect_flux_jacobian
   public :: respect_phase_curve
   public :: respect_longitude_map
   public :: respect_map_sigma
@@ -237,6 +252,224 @@ module respect
       real(c_double), intent(inout) :: out(*)
       integer(c_int) :: res
     end function respect_disk_flux_nodes
+
+    ! Optical depth from extinction (cm⁻¹, `[nlayers][nwave]`) over altitude (cm,
+    ! strictly decreasing, `nlayers`), trapezoid-cumulated from layer `itop`, with
+    ! the Pyrat Bay `tau_max` cut: writes `tau` `[nlayers][nwave]` and `ideep`
+    ! (`nwave`: first layer below itop with τ ≥ tau_max, else nlayers − 1).
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported).
+    function respect_optical_depth(extinction, altitude, nlayers, nwave, itop, tau_max, tau, &
+        ideep) bind(C, name="respect_optical_depth") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: extinction(*)
+      real(c_double), intent(in) :: altitude(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_size_t), value :: itop
+      real(c_double), value :: tau_max
+      real(c_double), intent(inout) :: tau(*)
+      integer(c_int32_t), intent(inout) :: ideep(*)
+      integer(c_int) :: res
+    end function respect_optical_depth
+
+    ! Optical depth from mass opacity κ (cm² g⁻¹, `[nlayers][nwave]`) over pressure
+    ! (bar, strictly increasing) with gravity (cm s⁻², `ngravity` = 1 or nlayers):
+    ! dτ = κ dp / g, cut and `ideep` as `respect_optical_depth`.
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported).
+    function respect_optical_depth_pressure(kappa, pressure, nlayers, nwave, gravity, ngravity, &
+        itop, tau_max, tau, ideep) bind(C, name="respect_optical_depth_pressure") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: kappa(*)
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      real(c_double), intent(in) :: gravity(*)
+      integer(c_size_t), value :: ngravity
+      integer(c_size_t), value :: itop
+      real(c_double), value :: tau_max
+      real(c_double), intent(inout) :: tau(*)
+      integer(c_int32_t), intent(inout) :: ideep(*)
+      integer(c_int) :: res
+    end function respect_optical_depth_pressure
+
+    ! Emergent intensity `out` `[nmu][nwave]` of the column (`tau`, `bbody`
+    ! `[nlayers][nwave]`, bottom layers `ideep` or NULL for nlayers − 1, top layer
+    ! `itop`) at the cosines `mu` (in (0, 1]) by `scheme` (`RESPECT_RT_TRAPEZOID`,
+    ! `RESPECT_RT_LINEAR`; other values give `RESPECT_ERR_BAD_OPTION`).
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+    function respect_intensity(tau, bbody, nlayers, nwave, ideep, itop, mu, nmu, scheme, &
+        out) bind(C, name="respect_intensity") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      real(c_double), intent(in) :: mu(*)
+      integer(c_size_t), value :: nmu
+      integer(c_int32_t), value :: scheme
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_intensity
+
+    ! Hemispheric flux `out` (`nwave`) = Σ_j weights\[j\] I(mu\[j\]) of the column (as
+    ! `respect_intensity`) over any angle set (`nmu` cosines and weights).
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+    function respect_flux(tau, bbody, nlayers, nwave, ideep, itop, mu, weights, nmu, scheme, &
+        out) bind(C, name="respect_flux") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      real(c_double), intent(in) :: mu(*)
+      real(c_double), intent(in) :: weights(*)
+      integer(c_size_t), value :: nmu
+      integer(c_int32_t), value :: scheme
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_flux
+
+    ! Hemispheric flux by Gauss–Legendre quadrature in μ of order `order`
+    ! (1..=`RESPECT_MAX_GAUSS_ORDER`, else `RESPECT_ERR_DOMAIN`).
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+    function respect_flux_gauss(tau, bbody, nlayers, nwave, ideep, itop, order, scheme, &
+        out) bind(C, name="respect_flux_gauss") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      integer(c_size_t), value :: order
+      integer(c_int32_t), value :: scheme
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_flux_gauss
+
+    ! Angle-free hemispheric flux, exact for a source linear in τ within each layer:
+    ! F = 2π \[B(τ_b) E3(τ_b) + ∫ B E2 dτ\].
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported; `ideep` may be NULL).
+    function respect_flux_e3(tau, bbody, nlayers, nwave, ideep, itop, out) bind(C, &
+        name="respect_flux_e3") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_flux_e3
+
+    ! Gauss–Legendre cosines `mu` and hemispheric-flux weights `weights` (each
+    ! `order` long; F = Σ W_j I(μ_j)).
+    !
+    ! # Safety
+    ! `mu` and `weights` point to `order` doubles (NULL is reported).
+    function respect_gauss_legendre_mu(order, mu, weights) bind(C, &
+        name="respect_gauss_legendre_mu") result(res)
+      import :: c_double, c_int, c_size_t
+      integer(c_size_t), value :: order
+      real(c_double), intent(inout) :: mu(*)
+      real(c_double), intent(inout) :: weights(*)
+      integer(c_int) :: res
+    end function respect_gauss_legendre_mu
+
+    ! Pyrat Bay 2.x's default angles (0, 20, 40, 60, 80 degrees): cosines `mu`
+    ! and flux weights `weights`, `RESPECT_PYRATBAY_NANGLES` each.
+    !
+    ! # Safety
+    ! `mu` and `weights` point to `RESPECT_PYRATBAY_NANGLES` doubles (NULL is reported).
+    function respect_pyratbay_angles(mu, weights) bind(C, &
+        name="respect_pyratbay_angles") result(res)
+      import :: c_double, c_int
+      real(c_double), intent(inout) :: mu(*)
+      real(c_double), intent(inout) :: weights(*)
+      integer(c_int) :: res
+    end function respect_pyratbay_angles
+
+    ! Opaque gray cloud deck at `p_cloud` (bar) applied in place to `tau`, `bbody`
+    ! (`[nlayers][nwave]`) and `ideep` (`nwave`) on `pressure` (bar, increasing);
+    ! writes the cloud layer index to `icloud`.
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported).
+    function respect_cloud_deck(pressure, nlayers, nwave, p_cloud, tau, bbody, ideep, &
+        icloud) bind(C, name="respect_cloud_deck") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: pressure(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      real(c_double), value :: p_cloud
+      real(c_double), intent(inout) :: tau(*)
+      real(c_double), intent(inout) :: bbody(*)
+      integer(c_int32_t), intent(inout) :: ideep(*)
+      integer(c_int32_t), intent(inout) :: icloud(*)
+      integer(c_int) :: res
+    end function respect_cloud_deck
+
+    ! Intensity Jacobian `out` `[nmu][nlayers][nwave]`: ∂I/∂B (when `dbdt` is NULL)
+    ! or ∂I/∂T = ∂I/∂B · dbdt (`dbdt` = ∂B/∂T `[nlayers][nwave]`).
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported; `ideep`, `dbdt` may be NULL).
+    function respect_intensity_jacobian(tau, bbody, nlayers, nwave, ideep, itop, mu, nmu, &
+        scheme, dbdt, out) bind(C, name="respect_intensity_jacobian") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      real(c_double), intent(in) :: mu(*)
+      integer(c_size_t), value :: nmu
+      integer(c_int32_t), value :: scheme
+      real(c_double), intent(in) :: dbdt(*)
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_intensity_jacobian
+
+    ! Flux Jacobian `out` `[nlayers][nwave]` over the angle set (`mu`, `weights`,
+    ! `nmu`): ∂F/∂B (`dbdt` NULL) or ∂F/∂T (`dbdt` = ∂B/∂T).
+    !
+    ! # Safety
+    ! Pointers to arrays of the stated lengths (NULL is reported; `ideep`, `dbdt` may be NULL).
+    function respect_flux_jacobian(tau, bbody, nlayers, nwave, ideep, itop, mu, weights, nmu, &
+        scheme, dbdt, out) bind(C, name="respect_flux_jacobian") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      real(c_double), intent(in) :: mu(*)
+      real(c_double), intent(in) :: weights(*)
+      integer(c_size_t), value :: nmu
+      integer(c_int32_t), value :: scheme
+      real(c_double), intent(in) :: dbdt(*)
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_flux_jacobian
 
     ! Phase curve F(ξ) = F0 + Σ C_k cos kξ + D_k sin kξ at `n` phase angles `xi`
     ! (rad from eclipse, ξ = 2π(p − 0.5)) into `out`.

@@ -35,7 +35,6 @@ pub mod ffi;
 
 pub use atmosphere::*;
 pub use disk::*;
-#[allow(unused_imports)] // filled by later issues
 pub use emission::*;
 pub use error::{Error, Result};
 pub use fourier::*;

@@ -26,7 +26,6 @@ mod special;
 
 pub use atmosphere::*;
 pub use disk::*;
-#[allow(unused_imports)] // filled by later issues
 pub use emission::*;
 pub use fourier::*;
 pub use radiation::*;
