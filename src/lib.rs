@@ -28,6 +28,9 @@ mod error;
 pub mod fourier;
 pub mod radiation;
 pub mod special;
+// Runtime SIMD dispatch: the one module with `unsafe` outside src/ffi/ (see its header).
+#[allow(unsafe_code)]
+pub mod simd;
 
 #[cfg(feature = "ffi")]
 #[allow(unsafe_code)]

@@ -62,8 +62,59 @@ fn check_values(xs: &[f64]) -> Result<()> {
 }
 
 /// Cumulates `tau` and `ideep`: row k is `step(k, τ[k−1], a, b)` element by
-/// element, with a, b the opacities of layers k − 1 and k from `src`.
-fn cumulate(
+/// element, with a, b the opacities of layers k − 1 and k from `src`; at the
+/// active SIMD level (`crate::simd`).
+fn cumulate<F: Fn(usize, f64, f64, f64) -> f64>(
+    tau: &mut [f64],
+    nwave: usize,
+    itop: usize,
+    tau_max: f64,
+    ideep: &mut [i32],
+    src: &[f64],
+    step: F,
+) {
+    crate::simd::dispatch(Cumulate {
+        tau,
+        nwave,
+        itop,
+        tau_max,
+        ideep,
+        src,
+        step,
+    });
+}
+
+/// The arguments of [`cumulate`] as a dispatched kernel.
+struct Cumulate<'a, F> {
+    tau: &'a mut [f64],
+    nwave: usize,
+    itop: usize,
+    tau_max: f64,
+    ideep: &'a mut [i32],
+    src: &'a [f64],
+    step: F,
+}
+
+impl<F: Fn(usize, f64, f64, f64) -> f64> crate::simd::Kernel for Cumulate<'_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        let Cumulate {
+            tau,
+            nwave,
+            itop,
+            tau_max,
+            ideep,
+            src,
+            step,
+        } = self;
+        cumulate_body(tau, nwave, itop, tau_max, ideep, src, step);
+    }
+}
+
+/// The body of [`cumulate`] (one source, instantiated per SIMD level).
+#[inline(always)]
+fn cumulate_body(
     tau: &mut [f64],
     nwave: usize,
     itop: usize,

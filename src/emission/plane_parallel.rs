@@ -103,7 +103,7 @@ impl<'a> Column<'a> {
     }
 
     /// Bottom layer of wavenumber `w` (valid after `validate`).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn last(&self, w: usize) -> usize {
         match self.ideep {
             Some(d) => d.get(w).map_or(0, |&v| v as usize),
@@ -215,8 +215,50 @@ pub(crate) fn g_series(d: f64) -> f64 {
 /// Threshold of Δ below which the series of G is used.
 pub(crate) const G_SERIES_MAX: f64 = 0.05;
 
-/// Intensities at the cosine `mu` of wavenumbers w0..w0+n (n ≤ BLK) into `res[..n]`.
+/// Intensities at the cosine `mu` of wavenumbers w0..w0+n (n ≤ BLK) into
+/// `res[..n]`, at the active SIMD level (`crate::simd`).
 pub(crate) fn block_intensity(
+    col: &Column,
+    nl: usize,
+    mu: f64,
+    scheme: RtScheme,
+    w0: usize,
+    n: usize,
+    res: &mut [f64; BLK],
+) {
+    crate::simd::dispatch(BlockIntensity {
+        col,
+        nl,
+        mu,
+        scheme,
+        w0,
+        n,
+        res,
+    });
+}
+
+/// The arguments of [`block_intensity`] as a dispatched kernel.
+struct BlockIntensity<'a, 'b> {
+    col: &'a Column<'b>,
+    nl: usize,
+    mu: f64,
+    scheme: RtScheme,
+    w0: usize,
+    n: usize,
+    res: &'a mut [f64; BLK],
+}
+
+impl crate::simd::Kernel for BlockIntensity<'_, '_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        block_intensity_body(self.col, self.nl, self.mu, self.scheme, self.w0, self.n, self.res);
+    }
+}
+
+/// The body of [`block_intensity`] (one source, instantiated per SIMD level).
+#[inline(always)]
+fn block_intensity_body(
     col: &Column,
     nl: usize,
     mu: f64,

@@ -1,0 +1,215 @@
+//! Runtime SIMD dispatch: the crate's single exception to `#![deny(unsafe_code)]`
+//! outside `src/ffi/`.
+//!
+//! The default x86_64 target enables only SSE2. The hot kernels (intensity,
+//! optical depth, the Planck function and E_n arrays) are written once as
+//! `#[inline(always)]` bodies behind the [`Kernel`] trait; [`dispatch`] runs a
+//! body inside one of three instantiations:
+//! - [`SimdLevel::Avx512`]: `#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]`;
+//! - [`SimdLevel::Avx2`]: `#[target_feature(enable = "avx2,fma")]`;
+//! - [`SimdLevel::Portable`]: the plain build (SSE2 on x86_64, whatever the
+//!   target has elsewhere, and always in `no_std` builds, which cannot detect).
+//!
+//! The level is chosen once per process by `is_x86_feature_detected!` (std
+//! only; no allocation) and can be capped per thread by [`with_level`] (tests
+//! and benchmarks compare the levels with it). Rust never contracts `a * b + c`
+//! into an FMA by itself, so a body that uses no explicit `mul_add` gives
+//! bit-identical results at every level (tested in tests/simd).
+//!
+//! `unsafe` here: calling a `#[target_feature]` function from a context
+//! without those features; each call is preceded by the check that the CPU has
+//! them (SAFETY comments below). Nothing else in the crate is `unsafe` outside
+//! `src/ffi/`.
+
+/// An instruction-set level of the dispatched kernels (ordered: higher is wider).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum SimdLevel {
+    /// The build's own target features (SSE2 on x86_64); the `no_std` path.
+    Portable = 0,
+    /// AVX2 + FMA (256-bit vectors).
+    Avx2 = 1,
+    /// AVX-512 F/DQ/VL/BW (512-bit vectors).
+    Avx512 = 2,
+}
+
+impl SimdLevel {
+    /// All levels, lowest first.
+    pub const ALL: [SimdLevel; 3] = [SimdLevel::Portable, SimdLevel::Avx2, SimdLevel::Avx512];
+
+    fn from_u8(v: u8) -> SimdLevel {
+        match v {
+            2 => SimdLevel::Avx512,
+            1 => SimdLevel::Avx2,
+            _ => SimdLevel::Portable,
+        }
+    }
+
+    /// Lower-case name (`"portable"`, `"avx2"`, `"avx512"`).
+    ///
+    /// ```
+    /// assert_eq!(respect::simd::SimdLevel::Avx2.name(), "avx2");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            SimdLevel::Portable => "portable",
+            SimdLevel::Avx2 => "avx2",
+            SimdLevel::Avx512 => "avx512",
+        }
+    }
+}
+
+/// A kernel body instantiated per level: `run` must be `#[inline(always)]` so
+/// that it is compiled inside each `#[target_feature]` wrapper.
+pub(crate) trait Kernel {
+    /// What the kernel returns.
+    type Output;
+    /// The body.
+    fn run(self) -> Self::Output;
+}
+
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+mod imp {
+    use super::{Kernel, SimdLevel};
+    use core::cell::Cell;
+    use core::sync::atomic::{AtomicU8, Ordering};
+
+    const UNKNOWN: u8 = u8::MAX;
+    static DETECTED: AtomicU8 = AtomicU8::new(UNKNOWN);
+
+    std::thread_local! {
+        static CAP: Cell<u8> = const { Cell::new(SimdLevel::Avx512 as u8) };
+    }
+
+    fn cpu() -> SimdLevel {
+        let avx2 = std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
+        let avx512 = avx2
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx512vl")
+            && std::is_x86_feature_detected!("avx512bw");
+        if avx512 {
+            SimdLevel::Avx512
+        } else if avx2 {
+            SimdLevel::Avx2
+        } else {
+            SimdLevel::Portable
+        }
+    }
+
+    pub(super) fn detected() -> SimdLevel {
+        let v = DETECTED.load(Ordering::Relaxed);
+        if v != UNKNOWN {
+            return SimdLevel::from_u8(v);
+        }
+        let level = cpu();
+        DETECTED.store(level as u8, Ordering::Relaxed);
+        level
+    }
+
+    pub(super) fn active() -> SimdLevel {
+        detected().min(SimdLevel::from_u8(CAP.with(Cell::get)))
+    }
+
+    pub(super) fn with_level<R>(level: SimdLevel, f: impl FnOnce() -> R) -> R {
+        struct Restore(u8);
+        impl Drop for Restore {
+            fn drop(&mut self) {
+                CAP.with(|c| c.set(self.0));
+            }
+        }
+        let _restore = Restore(CAP.with(|c| c.replace(level as u8)));
+        f()
+    }
+
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
+    fn run_avx512<K: Kernel>(k: K) -> K::Output {
+        k.run()
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    fn run_avx2<K: Kernel>(k: K) -> K::Output {
+        k.run()
+    }
+
+    #[inline]
+    pub(super) fn dispatch<K: Kernel>(k: K) -> K::Output {
+        match active() {
+            // SAFETY: active() ≤ detected(), and detected() is Avx512 only when
+            // is_x86_feature_detected! reported avx512f, avx512dq, avx512vl,
+            // avx512bw, avx2 and fma on this CPU.
+            SimdLevel::Avx512 => unsafe { run_avx512(k) },
+            // SAFETY: Avx2 is selected only when avx2 and fma were detected.
+            SimdLevel::Avx2 => unsafe { run_avx2(k) },
+            SimdLevel::Portable => k.run(),
+        }
+    }
+}
+
+#[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+mod imp {
+    use super::{Kernel, SimdLevel};
+
+    pub(super) fn detected() -> SimdLevel {
+        SimdLevel::Portable
+    }
+
+    pub(super) fn active() -> SimdLevel {
+        SimdLevel::Portable
+    }
+
+    pub(super) fn with_level<R>(_level: SimdLevel, f: impl FnOnce() -> R) -> R {
+        f()
+    }
+
+    #[inline(always)]
+    pub(super) fn dispatch<K: Kernel>(k: K) -> K::Output {
+        k.run()
+    }
+}
+
+/// Runs a kernel body at the active level.
+#[inline]
+pub(crate) fn dispatch<K: Kernel>(k: K) -> K::Output {
+    imp::dispatch(k)
+}
+
+/// The highest level this CPU supports; always
+/// `Portable` without `std` or off x86_64.
+///
+/// ```
+/// let l = respect::simd::detected();
+/// assert!(l >= respect::simd::SimdLevel::Portable);
+/// ```
+pub fn detected() -> SimdLevel {
+    imp::detected()
+}
+
+/// The level the kernels use in this thread now (≤ [`detected`]).
+///
+/// ```
+/// assert!(respect::simd::active() <= respect::simd::detected());
+/// ```
+pub fn active() -> SimdLevel {
+    imp::active()
+}
+
+/// The levels this CPU can run, lowest first (`Portable` always included).
+///
+/// ```
+/// assert_eq!(respect::simd::available()[0], respect::simd::SimdLevel::Portable);
+/// ```
+pub fn available() -> &'static [SimdLevel] {
+    &SimdLevel::ALL[..=detected() as usize]
+}
+
+/// Runs `f` with the kernels of this thread capped at `level` (never above
+/// [`detected`]); the previous cap is restored afterwards, also on panic.
+/// Without `std` it only runs `f`.
+///
+/// ```
+/// use respect::simd::{active, with_level, SimdLevel};
+/// assert_eq!(with_level(SimdLevel::Portable, active), SimdLevel::Portable);
+/// ```
+pub fn with_level<R>(level: SimdLevel, f: impl FnOnce() -> R) -> R {
+    imp::with_level(level, f)
+}

@@ -1,0 +1,130 @@
+//! Every SIMD level this CPU supports (respect::simd::available) against the
+//! portable path, kernel by kernel: the dispatched bodies use the same
+//! arithmetic at every level (no explicit FMA; Rust does not contract), so the
+//! results must be bit-identical. Inputs: odd sizes (not multiples of the
+//! vector width or of the 64-wide blocks), itop > 0, per-wavenumber ideep,
+//! thin and thick layers (both LINEAR branches), seeded.
+use respect::simd::{available, with_level, SimdLevel};
+use respect::{
+    flux, intensity, optical_depth, optical_depth_pressure, Angles, Column, RtScheme,
+};
+
+/// Deterministic uniform [0, 1) (splitmix64).
+fn uniform(n: usize, seed: u64) -> Vec<f64> {
+    let mut s = seed;
+    (0..n)
+        .map(|_| {
+            s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = s;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        })
+        .collect()
+}
+
+/// Runs `f` at every available level and asserts the outputs equal the
+/// portable ones bit for bit.
+fn same_at_every_level<T: PartialEq + std::fmt::Debug>(name: &str, f: impl Fn() -> Vec<T>) {
+    let want = with_level(SimdLevel::Portable, &f);
+    for &level in available() {
+        let got = with_level(level, &f);
+        assert_eq!(got.len(), want.len());
+        let bad = got.iter().zip(&want).position(|(g, w)| g != w);
+        assert!(
+            bad.is_none(),
+            "{name} at {level:?}: element {:?} differs: {:?}",
+            bad,
+            bad.map(|i| (&got[i], &want[i]))
+        );
+    }
+    eprintln!("{name}: bit-identical at {:?}", available());
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+const NL: usize = 23;
+const NW: usize = 203;
+
+/// A column: extinction spanning thin and thick layers, altitudes.
+fn column() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let u = uniform(NL * NW, 99);
+    let ext = (0..NL * NW)
+        .map(|i| 10f64.powf(-5.0 * u[i] + 8.0 * (i / NW) as f64 / NL as f64 - 7.0))
+        .collect();
+    let alt = (0..NL).map(|k| 1e7 * (1.0 - k as f64 / NL as f64)).collect();
+    let b = uniform(NL * NW, 5).iter().map(|v| 1.0 + v).collect();
+    (ext, alt, b)
+}
+
+#[test]
+fn levels_are_detected_consistently() {
+    let avail = available();
+    assert_eq!(avail[0], SimdLevel::Portable);
+    assert_eq!(*avail.last().unwrap(), respect::simd::detected());
+    for &l in SimdLevel::ALL.iter() {
+        assert_eq!(with_level(l, respect::simd::active), l.min(respect::simd::detected()));
+    }
+    eprintln!("levels available here: {avail:?}");
+}
+
+#[test]
+fn optical_depth_identical() {
+    let (ext, alt, _) = column();
+    for (itop, tau_max) in [(0, 20.0), (3, 2.0), (0, f64::INFINITY)] {
+        same_at_every_level("optical_depth", || {
+            let (mut tau, mut ideep) = (vec![0.0; NL * NW], vec![0i32; NW]);
+            optical_depth(&ext, &alt, NW, itop, tau_max, &mut tau, &mut ideep).unwrap();
+            let mut v = bits(&tau);
+            v.extend(ideep.iter().map(|&d| d as u64));
+            v
+        });
+    }
+    let p: Vec<f64> = (0..NL).map(|k| 1e-6 * 10f64.powf(0.3 * k as f64)).collect();
+    let g: Vec<f64> = (0..NL).map(|k| 2000.0 + k as f64).collect();
+    same_at_every_level("optical_depth_pressure", || {
+        let (mut tau, mut ideep) = (vec![0.0; NL * NW], vec![0i32; NW]);
+        optical_depth_pressure(&ext, &p, &g, NW, 1, 10.0, &mut tau, &mut ideep).unwrap();
+        let mut v = bits(&tau);
+        v.extend(ideep.iter().map(|&d| d as u64));
+        v
+    });
+}
+
+#[test]
+fn intensity_and_flux_identical() {
+    let (ext, alt, b) = column();
+    let mu = [1.0, 0.83, 0.51, 0.27, 0.05];
+    let w = [0.1, 0.2, 0.3, 0.2, 0.2];
+    for (itop, tau_max) in [(0, 20.0), (2, 5.0), (0, f64::INFINITY)] {
+        let (mut tau, mut ideep) = (vec![0.0; NL * NW], vec![0i32; NW]);
+        optical_depth(&ext, &alt, NW, itop, tau_max, &mut tau, &mut ideep).unwrap();
+        for ideep in [Some(&ideep[..]), None] {
+            let col = Column {
+                tau: &tau,
+                bbody: &b,
+                nwave: NW,
+                ideep,
+                itop,
+            };
+            for scheme in [RtScheme::Trapezoid, RtScheme::Linear] {
+                same_at_every_level("intensity", || {
+                    let mut out = vec![0.0; mu.len() * NW];
+                    intensity(&col, &mu, scheme, &mut out).unwrap();
+                    bits(&out)
+                });
+                same_at_every_level("flux", || {
+                    let mut out = vec![0.0; NW];
+                    let angles = Angles::Custom {
+                        mu: &mu,
+                        weights: &w,
+                    };
+                    flux(&col, angles, scheme, &mut out).unwrap();
+                    bits(&out)
+                });
+            }
+        }
+    }
+}
