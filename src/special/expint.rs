@@ -1,24 +1,61 @@
-//! Exponential integrals E_n(x) = ∫₁^∞ e^(−x t) / tⁿ dt.
+//! Exponential integrals Eₙ(x) = ∫₁^∞ e^(−x t) t^(−n) dt, integer n ≥ 0, x ≥ 0.
 //!
-//! Source: Abramowitz & Stegun (1964) §5.1; method of Press et al.,
-//! Numerical Recipes (2007) §6.3: power series for x ≤ 1, continued fraction
-//! (modified Lentz) above.
+//! Source: Abramowitz & Stegun (1964) §5.1 (eqs. 5.1.12 series, 5.1.22
+//! continued fraction); used by the Guillot (2010) profile and hemispheric
+//! fluxes of the ReSpect paper (Cubillos et al. 2021, §2.3).
 //!
-//! Special cases: E_0(x) = e^(−x)/x; E_n(0) = 1/(n−1) for n ≥ 2, +∞ for n ≤ 1;
-//! NaN for x < 0, NaN x or n < 0.
+//! Method by range:
+//! - 0 < x ≤ 1: the power series
+//!   Eₙ(x) = (−x)^(n−1)/(n−1)! · (ψ(n) − ln x) − Σ_{k≥0, k≠n−1} (−x)^k / ((k−n+1) k!),
+//!   with the logarithm (`ln_dd`), ψ(n) and the terms k ≤ 3 in double-double
+//!   arithmetic (they cancel near x = 1), the tail k = 4…20 by Horner in double.
+//! - x > 1: the even contraction of the continued fraction
+//!   Eₙ(x) = e^(−x) / (x + n − 1·n / (x + n + 2 − 2(n+1) / (x + n + 4 − …))),
+//!   evaluated backward (as a ratio, one division at the end) from a fixed
+//!   depth, tabulated in x, that reaches 2^-58 truncation error.
+//! - x > 700: e^(−x) = e^(−(x−700)) · e^(−700), multiplied in an order that
+//!   keeps every intermediate normal, so results down to the subnormal range
+//!   are returned without premature underflow.
 //!
-//! NOTE: provisional implementation; accuracy work (≤ 4 ulp against mpmath)
-//! is tracked by issue 2.
+//! Special cases: E₀(x) = e^(−x)/x; Eₙ(0) = 1/(n−1) for n ≥ 2 and +∞ for
+//! n ≤ 1; Eₙ(+∞) = 0; NaN for n < 0, x < 0 or NaN x.
+//!
+//! Accuracy (tests/special/expint.rs against 50-digit mpmath tables):
+//! at most 4 ulp for n = 1, 2, 3 over x ∈ [1e-300, 745] (normal results),
+//! subnormal results within 2 units of 2^-1074; spot checks n = 0, 4, 5, 10,
+//! 20, 50 to the same bound. The test prints max/median ulp per range.
 
-const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+use super::dd::{ln_dd, Dd};
 
-/// Exponential integral E_n(x) for integer order `n ≥ 0` and `x ≥ 0`.
+/// Euler–Mascheroni constant γ as a double-double.
+const EULER_GAMMA: Dd = Dd::new(0.577_215_664_901_532_9, -4.942_915_152_430_645_5e-18);
+
+/// e^(−700) rounded to a double (normal: 9.86e-305).
+const EXP_M700: f64 = 9.859_676_543_759_77e-305;
+
+/// Reciprocals 1/k for k = 0..=21 (index 0 unused).
+const RECIP: [f64; 22] = {
+    let mut r = [0.0; 22];
+    let mut k = 1;
+    while k < 22 {
+        r[k] = 1.0 / (k as f64);
+        k += 1;
+    }
+    r
+};
+
+/// Exponential integral Eₙ(x) = ∫₁^∞ e^(−x t) t^(−n) dt for integer order
+/// `n ≥ 0` and `x ≥ 0` (dimensionless).
 ///
-/// Returns NaN for `n < 0`, `x < 0` or NaN `x`; `+∞` for `x = 0, n ≤ 1`.
+/// Returns NaN for `n < 0`, `x < 0` or NaN `x`; `+∞` for `x = 0, n ≤ 1`;
+/// `1/(n−1)` for `x = 0, n ≥ 2`; 0 for `x = +∞`. At most 4 ulp from the
+/// exact value for n = 1, 2, 3 (see the module header).
 ///
 /// ```
 /// let e1 = respect::expn(1, 1.0);
-/// assert!((e1 - 0.219_383_934_395_520_27).abs() < 1e-15);
+/// assert_eq!(e1, 0.219_383_934_395_520_27);
+/// assert_eq!(respect::expn(2, 0.0), 1.0);
+/// assert!(respect::expn(1, -1.0).is_nan());
 /// ```
 pub fn expn(n: i32, x: f64) -> f64 {
     if n < 0 || x.is_nan() || x < 0.0 {
@@ -31,70 +68,151 @@ pub fn expn(n: i32, x: f64) -> f64 {
             1.0 / f64::from(n - 1)
         };
     }
-    if x == f64::INFINITY {
+    if x > 746.0 {
+        // Eₙ(x) < e^(−x) < 2^-1075 for every n: rounds to 0 (also covers +∞)
         return 0.0;
     }
     if n == 0 {
-        return libm::exp(-x) / x;
+        return exp_neg_times(x, 1.0 / x);
     }
-    let nf = f64::from(n);
-    let nm1 = n - 1;
-    if x > 1.0 {
-        // Continued fraction, modified Lentz.
-        let tiny = 1e-300;
-        let mut b = x + nf;
-        let mut c = 1.0 / tiny;
-        let mut d = 1.0 / b;
-        let mut h = d;
-        let mut i = 1;
-        while i < 10_000 {
-            let an = -f64::from(i) * (f64::from(nm1) + f64::from(i));
-            b += 2.0;
-            d = 1.0 / (an * d + b);
-            c = b + an / c;
-            let del = c * d;
-            h *= del;
-            if (del - 1.0).abs() <= f64::EPSILON * 0.5 {
-                break;
-            }
-            i += 1;
-        }
-        h * libm::exp(-x)
+    if x <= 1.0 {
+        series(n, x)
     } else {
-        let mut ans = if nm1 != 0 {
-            1.0 / f64::from(nm1)
-        } else {
-            -libm::log(x) - EULER_GAMMA
-        };
-        let mut fact = 1.0;
-        let mut i = 1;
-        while i < 10_000 {
-            fact *= -x / f64::from(i);
-            let del = if i != nm1 {
-                -fact / f64::from(i - nm1)
-            } else {
-                let mut psi = -EULER_GAMMA;
-                for ii in 1..=nm1 {
-                    psi += 1.0 / f64::from(ii);
-                }
-                fact * (-libm::log(x) + psi)
-            };
-            ans += del;
-            if del.abs() < ans.abs() * f64::EPSILON * 0.5 {
-                break;
-            }
-            i += 1;
-        }
-        ans
+        exp_neg_times(x, cont_frac(n, x))
     }
 }
 
-/// Fills `out[i] = E_n(xs[i])`. Lengths must match.
+/// e^(−x) · h for x > 0 and a normal h, without premature underflow.
+#[inline]
+fn exp_neg_times(x: f64, h: f64) -> f64 {
+    if x <= 700.0 {
+        libm::exp(-x) * h
+    } else {
+        // x − 700 is exact; the product stays normal until the last rounding.
+        (libm::exp(700.0 - x) * h) * EXP_M700
+    }
+}
+
+/// The power series for 0 < x ≤ 1, n ≥ 1.
+fn series(n: i32, x: f64) -> f64 {
+    let nm1 = n - 1;
+    // ψ(n) − ln x, needed when the log term k = n − 1 is within k ≤ 20.
+    let log_term = || {
+        let mut psi = EULER_GAMMA.neg();
+        let mut i = 1;
+        while i < n && i < 21 {
+            psi = psi.add(Dd::recip(f64::from(i)));
+            i += 1;
+        }
+        psi.add(ln_dd(x).neg())
+    };
+    // Terms k = 0..=3 in dd: p = (−x)^k / k!.
+    let mut sum = Dd::ZERO;
+    let mut p = Dd::from(1.0);
+    let mx = -x;
+    for k in 0..4i32 {
+        if k == nm1 {
+            sum = sum.add(p.mul(log_term()));
+        } else {
+            sum = sum.add(p.div_d(f64::from(k - nm1)).neg());
+        }
+        p = p.mul_d(mx).div_d(f64::from(k + 1));
+    }
+    // p = (−x)^4/4!. Tail Σ_{k=4}^{20} w_k (−x)^(k−4) 4!/k! by Horner, with
+    // w_k = −1/(k−n+1), or ψ(n) − ln x at k = n − 1.
+    if x < 1e-5 {
+        // the tail is below 2^-60 of the result
+        return sum.to_f64();
+    }
+    let w = |k: i32| -> f64 {
+        let d = k - nm1;
+        if d == 0 {
+            log_term().to_f64()
+        } else if d > 0 && d < 22 {
+            -RECIP[d as usize]
+        } else {
+            -1.0 / f64::from(d)
+        }
+    };
+    let mut h = w(20);
+    let mut k = 19;
+    while k >= 4 {
+        h = w(k) + h * mx * RECIP[(k + 1) as usize];
+        k -= 1;
+    }
+    sum.add_d(p.hi * h).to_f64()
+}
+
+/// Depth of the continued fraction reaching 2^-58 truncation error for
+/// x ≥ the breakpoint (measured with mpmath for n = 1, 2, 3, 5; larger n
+/// converge faster), with a margin of 2–4 terms.
+#[inline]
+fn cf_depth(x: f64) -> u32 {
+    const TABLE: [(f64, u32); 16] = [
+        (400.0, 6),
+        (200.0, 7),
+        (100.0, 8),
+        (70.0, 9),
+        (40.0, 11),
+        (25.0, 13),
+        (16.0, 17),
+        (12.0, 19),
+        (8.0, 25),
+        (6.0, 30),
+        (4.0, 41),
+        (3.0, 50),
+        (2.0, 68),
+        (1.5, 86),
+        (1.25, 101),
+        (1.0, 122),
+    ];
+    for &(lo, d) in &TABLE {
+        if x >= lo {
+            return d;
+        }
+    }
+    122
+}
+
+/// e^x Eₙ(x) for x > 1, n ≥ 1: the continued fraction
+/// 1/(b₀ + a₁/(b₁ + a₂/(b₂ + …))), b_k = x + n + 2k, a_k = −k(n + k − 1),
+/// evaluated backward from depth N as a ratio p/q (t_{k−1} = b_{k−1} + a_k/t_k
+/// with t = p/q: no division until the end; the forward recurrence of the
+/// convergents is unstable here and loses up to 100 ulp).
+fn cont_frac(n: i32, x: f64) -> f64 {
+    let nf = f64::from(n);
+    let depth = cf_depth(x);
+    let mut b = x + nf + 2.0 * f64::from(depth);
+    let mut p = b;
+    let mut q = 1.0;
+    let mut k = depth;
+    while k >= 1 {
+        let kf = f64::from(k);
+        let a = -kf * (nf + kf - 1.0);
+        b -= 2.0;
+        let next = b * p + a * q;
+        q = p;
+        p = next;
+        if p.abs() > 1e150 {
+            // exact power-of-two rescaling keeps the recurrence in range
+            const S: f64 = 1.0 / 1.157_920_892_373_162e77; // 2^-256
+            p *= S;
+            q *= S;
+        }
+        k -= 1;
+    }
+    q / p
+}
+
+/// Fills `out[i] = Eₙ(xs[i])` (see [`expn`]); invalid values give NaN
+/// elements, as in the scalar function.
+///
+/// Errors: `BadLength` when `out.len() != xs.len()` (then `out` is untouched).
 ///
 /// ```
 /// let mut out = [0.0; 2];
 /// respect::expn_array(2, &[0.0, 1.0], &mut out).unwrap();
-/// assert_eq!(out[0], 1.0);
+/// assert_eq!(out, [1.0, respect::expn(2, 1.0)]);
 /// ```
 pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     crate::error::ensure_len(out.len(), xs.len())?;

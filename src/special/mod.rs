@@ -1,4 +1,5 @@
-//! Special functions: the exponential integrals E_n.
+//! Special functions: the exponential integrals Eₙ.
+pub(crate) mod dd;
 mod expint;
 
 pub use expint::*;

@@ -1,0 +1,5 @@
+//! Tests of `special/` (mirrors src/special/).
+#[path = "../common/mod.rs"]
+mod common;
+
+mod expint;
