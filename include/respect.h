@@ -68,21 +68,54 @@ const char *respect_status_message(int32_t status);
 // The library version as a static, NUL-terminated string "MAJOR.MINOR.PATCH".
 const char *respect_version(void);
 
-// Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
-// and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.
+// Planck intensity per unit wavenumber, B = 2hc² wn³ / (exp(hc wn / kT) − 1),
+// in erg s⁻¹ cm⁻² sr⁻¹ cm, at `wn` (cm⁻¹) and `temp` (K); CODATA 2018.
+// NaN for temp ≤ 0, wn < 0 or NaN input; 0 for wn = 0.
 double respect_planck_wn(double wn, double temp);
 
-// Fills `out[l][w] = B(wn[w], temp[l])`, row-major `[nlayers][nwave]`.
+// Temperature derivative dB/dT of the Planck intensity per unit wavenumber,
+// in erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹, at `wn` (cm⁻¹) and `temp` (K).
+// NaN for temp ≤ 0, wn < 0 or NaN input.
+double respect_planck_wn_dt(double wn, double temp);
+
+// Planck intensity per unit wavelength, B_λ = 2hc² λ⁻⁵ / (exp(hc / λkT) − 1),
+// in erg s⁻¹ cm⁻² sr⁻¹ µm⁻¹ (per micron), at `wl_um` (micron) and `temp` (K).
+// NaN for temp ≤ 0, wl_um ≤ 0 or NaN input.
+double respect_planck_wl(double wl_um, double temp);
+
+// Fills `out[l][w] = B(wn[w], temp[l])` (erg s⁻¹ cm⁻² sr⁻¹ cm), row-major
+// `[nlayers][nwave]`. NULL → NULL_POINTER, zero length → BAD_LENGTH,
+// NaN/inf → NON_FINITE, wn < 0 or temp ≤ 0 → DOMAIN; `out` untouched on error.
 //
 // # Safety
 // `wn` must point to `nwave` doubles, `temp` to `nlayers`, `out` to
 // `nlayers * nwave` (NULL is reported).
 respect_status respect_planck_wn_2d(const double *wn, size_t nwave, const double *temp, size_t nlayers, double *out);
 
-// Exponential integral E_n(x) (see `respect::expn`). NaN for n < 0, x < 0 or NaN x.
+// Fills `out[l][w] = dB/dT(wn[w], temp[l])` (erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹),
+// row-major `[nlayers][nwave]`; statuses as `respect_planck_wn_2d`.
+//
+// # Safety
+// As `respect_planck_wn_2d`.
+respect_status respect_planck_wn_dt_2d(const double *wn, size_t nwave, const double *temp, size_t nlayers, double *out);
+
+// Fills `out[l][w] = B_λ(wl_um[w], temp[l])` (erg s⁻¹ cm⁻² sr⁻¹ µm⁻¹,
+// wavelength in micron), row-major `[nlayers][nwave]`; statuses as
+// `respect_planck_wn_2d`, with wl ≤ 0 → DOMAIN.
+//
+// # Safety
+// `wl_um` must point to `nwave` doubles, `temp` to `nlayers`, `out` to
+// `nlayers * nwave` (NULL is reported).
+respect_status respect_planck_wl_2d(const double *wl_um, size_t nwave, const double *temp, size_t nlayers, double *out);
+
+// Exponential integral E_n(x) = ∫₁^∞ e^(−xt) t^(−n) dt (see `respect::expn`):
+// at most 4 ulp for n = 1, 2, 3. E_0 = e^(−x)/x; E_n(0) = 1/(n−1) for n ≥ 2,
+// +inf for n ≤ 1; NaN for n < 0, x < 0 or NaN x.
 double respect_expn(int32_t n, double x);
 
-// Fills `out[i] = E_n(x[i])` for `i < len`.
+// Fills `out[i] = E_n(x[i])` for `i < len` (invalid x give NaN elements).
+// NULL → NULL_POINTER, len = 0 → BAD_LENGTH, overlap → OVERLAP; `out`
+// untouched on error.
 //
 // # Safety
 // `x` and `out` must point to `len` doubles each (NULL is reported).

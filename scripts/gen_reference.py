@@ -66,16 +66,17 @@ def next_up(x, k=1):
 
 def expn_ref(n, x):
     """E_n(x) to 50 digits. mpmath's expint loses many digits for large n and x
-    (E_50(265) is wrong at mp.dps = 50), so it is evaluated at 150 and at 250
-    digits and the two must agree to 1e-45."""
+    (E_50(265) is wrong at mp.dps = 50), so it is evaluated at two working
+    precisions (60 and 90 digits, else 150 and 250) that must agree to 1e-45."""
     def at(dps):
         with mp.workdps(dps):
             xx = mpf(x)
             return mp.exp(-xx) / xx if n == 0 else mp.expint(n, xx)
-    a, b = at(150), at(250)
-    if abs(a - b) > mpf(10) ** -45 * abs(b):
-        raise RuntimeError("E_%d(%r): mpmath results disagree" % (n, x))
-    return +b
+    for lo, hi in ((60, 90), (150, 250)):
+        a, b = at(lo), at(hi)
+        if abs(a - b) <= mpf(10) ** -45 * abs(b):
+            return +b
+    raise RuntimeError("E_%d(%r): mpmath results disagree" % (n, x))
 
 
 def gen_expn(rng):

@@ -1,13 +1,17 @@
 //! C shims of `special/` (exponential integrals).
 use super::{guard, input, output, respect_status};
 
-/// Exponential integral E_n(x) (see `respect::expn`). NaN for n < 0, x < 0 or NaN x.
+/// Exponential integral E_n(x) = ∫₁^∞ e^(−xt) t^(−n) dt (see `respect::expn`):
+/// at most 4 ulp for n = 1, 2, 3. E_0 = e^(−x)/x; E_n(0) = 1/(n−1) for n ≥ 2,
+/// +inf for n ≤ 1; NaN for n < 0, x < 0 or NaN x.
 #[no_mangle]
 pub extern "C" fn respect_expn(n: i32, x: f64) -> f64 {
     crate::expn(n, x)
 }
 
-/// Fills `out[i] = E_n(x[i])` for `i < len`.
+/// Fills `out[i] = E_n(x[i])` for `i < len` (invalid x give NaN elements).
+/// NULL → NULL_POINTER, len = 0 → BAD_LENGTH, overlap → OVERLAP; `out`
+/// untouched on error.
 ///
 /// # Safety
 /// `x` and `out` must point to `len` doubles each (NULL is reported).

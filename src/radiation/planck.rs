@@ -107,7 +107,7 @@ fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
 ///
 /// ```
 /// let b = respect::planck_wn(1000.0, 1000.0);
-/// assert!((b / 3.704_042e3 - 1.0).abs() < 1e-6);
+/// assert!((b / 3.704_025_613_720_854_4e3 - 1.0).abs() < 1e-15); // mpmath, 50 digits
 /// assert!(respect::planck_wn(1000.0, 0.0).is_nan());
 /// ```
 pub fn planck_wn(wn: f64, temp: f64) -> f64 {

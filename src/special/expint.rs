@@ -182,14 +182,16 @@ fn cf_depth(x: f64) -> u32 {
 fn cont_frac(n: i32, x: f64) -> f64 {
     let nf = f64::from(n);
     let depth = cf_depth(x);
-    let mut b = x + nf + 2.0 * f64::from(depth);
-    let mut p = b;
+    // b_k = (x + n) + 2k, rounded once each: a running b −= 2 would carry the
+    // rounding of the deepest b_N (at magnitude ~2N) into b₀.
+    let xn = x + nf;
+    let mut p = xn + 2.0 * f64::from(depth);
     let mut q = 1.0;
     let mut k = depth;
     while k >= 1 {
         let kf = f64::from(k);
         let a = -kf * (nf + kf - 1.0);
-        b -= 2.0;
+        let b = xn + 2.0 * (kf - 1.0);
         let next = b * p + a * q;
         q = p;
         p = next;
