@@ -49,7 +49,11 @@ API = {
     'respect_montecarlo_map_stevenson2017': (_I32, [_PD, _PD, _SZ, _D, _D, _PD, _SZ, _SZ, _U64, _PD, _SZ, _PD, _SZ, _PD, _PD, _PD], ('params', 'sigma', 'nwave', 'period', 't_e', 'phi', 'nlon', 'ndraw', 'seed', 'percentiles', 'npct', 'scratch', 'nscratch', 'mean', 'stddev', 'pct')),
     'respect_montecarlo_map_stevenson2014': (_I32, [_PD, _PD, _SZ, _D, _PD, _SZ, _SZ, _U64, _PD, _SZ, _PD, _SZ, _PD, _PD, _PD], ('params', 'sigma', 'nwave', 'period', 'phi', 'nlon', 'ndraw', 'seed', 'percentiles', 'npct', 'scratch', 'nscratch', 'mean', 'stddev', 'pct')),
     'respect_planck_wn': (_D, [_D, _D], ('wn', 'temp')),
+    'respect_planck_wn_dt': (_D, [_D, _D], ('wn', 'temp')),
+    'respect_planck_wl': (_D, [_D, _D], ('wl_um', 'temp')),
     'respect_planck_wn_2d': (_I32, [_PD, _SZ, _PD, _SZ, _PD], ('wn', 'nwave', 'temp', 'nlayers', 'out')),
+    'respect_planck_wn_dt_2d': (_I32, [_PD, _SZ, _PD, _SZ, _PD], ('wn', 'nwave', 'temp', 'nlayers', 'out')),
+    'respect_planck_wl_2d': (_I32, [_PD, _SZ, _PD, _SZ, _PD], ('wl_um', 'nwave', 'temp', 'nlayers', 'out')),
     'respect_expn': (_D, [_I32, _D], ('n', 'x')),
     'respect_expn_array': (_I32, [_I32, _PD, _SZ, _PD], ('n', 'x', 'len', 'out')),
 }
