@@ -33,7 +33,9 @@ fn uniform(n: usize, seed: u64) -> Vec<f64> {
 /// (extinction, altitude, wavenumber, temperature) of an nl × nw column.
 pub fn inputs(nl: usize, nw: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
     let u = uniform(nl * nw, 12345);
-    let alt = (0..nl).map(|k| 1e8 * (1.0 - k as f64 / (nl - 1) as f64)).collect();
+    let alt = (0..nl)
+        .map(|k| 1e8 * (1.0 - k as f64 / (nl - 1) as f64))
+        .collect();
     let ext = (0..nl * nw)
         .map(|i| 10f64.powf(-4.0 * u[i] + 6.0 * (i / nw) as f64 / nl as f64 - 8.0))
         .collect();
@@ -100,7 +102,10 @@ fn bench(c: &mut Criterion) {
     let mut bb = vec![0.0; NL * NW];
     let mut tau = vec![0.0; NL * NW];
     let mut ideep = vec![0i32; NW];
-    let e_x: Vec<f64> = uniform(NW, 7).iter().map(|u| 10f64.powf(6.0 * u - 4.0)).collect();
+    let e_x: Vec<f64> = uniform(NW, 7)
+        .iter()
+        .map(|u| 10f64.powf(6.0 * u - 4.0))
+        .collect();
     let mut e_out = vec![0.0; NW];
     let mut g = c.benchmark_group("simd");
     g.sample_size(10);
@@ -123,15 +128,20 @@ fn bench(c: &mut Criterion) {
                 ideep: Some(&s.ideep),
                 itop: 0,
             };
-            for (sname, scheme) in [("trapezoid", RtScheme::Trapezoid), ("linear", RtScheme::Linear)] {
-                g.bench_function(BenchmarkId::new(format!("intensity_{sname}_5mu"), name), |b| {
-                    b.iter(|| intensity(black_box(&col), &mu, scheme, &mut out))
-                });
+            for (sname, scheme) in [
+                ("trapezoid", RtScheme::Trapezoid),
+                ("linear", RtScheme::Linear),
+            ] {
+                g.bench_function(
+                    BenchmarkId::new(format!("intensity_{sname}_5mu"), name),
+                    |b| b.iter(|| intensity(black_box(&col), &mu, scheme, &mut out)),
+                );
             }
             for n in [1, 2, 3] {
-                g.bench_function(BenchmarkId::new(format!("expn_array_e{n}_17000"), name), |b| {
-                    b.iter(|| expn_array(n, black_box(&e_x), &mut e_out))
-                });
+                g.bench_function(
+                    BenchmarkId::new(format!("expn_array_e{n}_17000"), name),
+                    |b| b.iter(|| expn_array(n, black_box(&e_x), &mut e_out)),
+                );
             }
         });
     }

@@ -59,12 +59,42 @@ impl SimdLevel {
 }
 
 /// A kernel body instantiated per level: `run` must be `#[inline(always)]` so
-/// that it is compiled inside each `#[target_feature]` wrapper.
+/// that it is compiled inside each `#[target_feature]` wrapper. `FMA` is true
+/// in the AVX2 and AVX-512 instantiations: a body may then use [`two_prod`]
+/// (bitwise equal to Dekker's product either way).
 pub(crate) trait Kernel {
     /// What the kernel returns.
     type Output;
     /// The body.
-    fn run(self) -> Self::Output;
+    fn run<const FMA: bool>(self) -> Self::Output;
+}
+
+/// p + e = a · b exactly: one fused multiply-add when `FMA` (the hardware
+/// instruction inside the AVX2/AVX-512 instantiations), else Dekker's
+/// product (`special::dd::two_prod`). Both give the exact error term, so the
+/// two forms return the same bits (for |a|, |b| < 2^995 and no underflow, the
+/// range of dd.rs).
+#[inline(always)]
+pub(crate) fn two_prod<const FMA: bool>(a: f64, b: f64) -> (f64, f64) {
+    if FMA {
+        let p = a * b;
+        (p, fused(a, b, -p))
+    } else {
+        crate::special::dd::two_prod(a, b)
+    }
+}
+
+/// a · b + c rounded once (only reached where the FMA instruction is enabled).
+#[inline(always)]
+fn fused(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::fma(a, b, c)
+    }
 }
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
@@ -123,12 +153,12 @@ mod imp {
 
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
     fn run_avx512<K: Kernel>(k: K) -> K::Output {
-        k.run()
+        k.run::<true>()
     }
 
     #[target_feature(enable = "avx2,fma")]
     fn run_avx2<K: Kernel>(k: K) -> K::Output {
-        k.run()
+        k.run::<true>()
     }
 
     #[inline]
@@ -140,7 +170,7 @@ mod imp {
             SimdLevel::Avx512 => unsafe { run_avx512(k) },
             // SAFETY: Avx2 is selected only when avx2 and fma were detected.
             SimdLevel::Avx2 => unsafe { run_avx2(k) },
-            SimdLevel::Portable => k.run(),
+            SimdLevel::Portable => k.run::<false>(),
         }
     }
 }
@@ -163,7 +193,7 @@ mod imp {
 
     #[inline(always)]
     pub(super) fn dispatch<K: Kernel>(k: K) -> K::Output {
-        k.run()
+        k.run::<false>()
     }
 }
 

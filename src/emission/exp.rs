@@ -12,9 +12,10 @@
 //! Tested in tests/emission (unit test against `f64::exp`: ≤ 2 ulp over [−708, 0]).
 //!
 //! [`expm1_pos`]: e^x − 1 for 0 ≤ x < 709 with the same reduction,
-//! e^x − 1 = 2^n expm1(r) + (2^n − 1), expm1(r) = r + r² Σ_{k=0}^{12} r^k/(k+2)!
-//! (Taylor to degree 14, truncation < 3e-19 relative on |r| ≤ ln2/2); the
-//! scaling by 2^n is exact, so one rounding in the final sum. Same style
+//! e^x − 1 = 2^n expm1(r) + (2^n − 1), expm1(r) = r + r² (A2 + A3 r + … + A11 r⁹)
+//! (the same interpolant: r q(r) with q of (e^r − 1)/r, 8.5e-18 relative, so
+//! accurate for small r too); the scaling by 2^n is exact, so one rounding in
+//! the final sum. Same style
 //! (no calls, no tables, no branches). Tested below against `f64::exp_m1`
 //! (≤ 2 ulp over [1e-300, 700]) and, through the Planck function, against
 //! the mpmath tables of tests/radiation.
@@ -73,23 +74,6 @@ pub(crate) fn exp_neg(x: f64) -> f64 {
     p * f64::from_bits(k.wrapping_add(1023) << 52)
 }
 
-/// 1/(k+2)! for k = 0..=12 (correctly rounded double constants of the Taylor series).
-const INV_FACT: [f64; 13] = [
-    1.0 / 2.0,
-    1.0 / 6.0,
-    1.0 / 24.0,
-    1.0 / 120.0,
-    1.0 / 720.0,
-    1.0 / 5_040.0,
-    1.0 / 40_320.0,
-    1.0 / 362_880.0,
-    1.0 / 3_628_800.0,
-    1.0 / 39_916_800.0,
-    1.0 / 479_001_600.0,
-    1.0 / 6_227_020_800.0,
-    1.0 / 87_178_291_200.0,
-];
-
 /// e^x − 1 for 0 ≤ x < 709 (see the module header); branch-free and
 /// vectorisable. Outside the domain the result is meaningless (callers
 /// select another path there).
@@ -98,22 +82,17 @@ pub(crate) fn expm1_pos(x: f64) -> f64 {
     let t = x * LOG2E + MAGIC;
     let nf = t - MAGIC;
     let r = (x - nf * LN2_HI) - nf * LN2_LO;
-    let c = &INV_FACT;
+    // expm1(r) = r q(r) with q the degree-10 near-minimax of (e^r − 1)/r
+    // whose coefficients are A (q(0) = 1 exactly), Estrin's form
     let r2 = r * r;
     let r4 = r2 * r2;
     let r8 = r4 * r4;
-    // q(r) = Σ c[k] r^k, degree 12, Estrin's form
-    let p01 = c[0] + r * c[1];
-    let p23 = c[2] + r * c[3];
-    let p45 = c[4] + r * c[5];
-    let p67 = c[6] + r * c[7];
-    let p89 = c[8] + r * c[9];
-    let p1011 = c[10] + r * c[11];
-    let q03 = p01 + p23 * r2;
-    let q47 = p45 + p67 * r2;
-    let q811 = p89 + p1011 * r2;
-    let q812 = q811 + c[12] * r4;
-    let q = (q03 + q47 * r4) + q812 * r8;
+    let p23 = A[0] + r * A[1];
+    let p45 = A[2] + r * A[3];
+    let p67 = A[4] + r * A[5];
+    let p89 = A[6] + r * A[7];
+    let p1011 = A[8] + r * A[9];
+    let q = (p23 + p45 * r2) + (p67 + p89 * r2) * r4 + p1011 * r8;
     let p = r + r2 * q;
     // 2^n from the integer held in t's mantissa (0 ≤ n ≤ 1023)
     let k = t.to_bits().wrapping_sub(MAGIC.to_bits());

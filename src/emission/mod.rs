@@ -6,7 +6,7 @@
 //! `[nmu][nlayers][nwave]`. The optical depth is measured from the observer
 //! (normally `tau[itop][w] = 0`).
 mod cloud;
-mod exp;
+pub(crate) mod exp;
 mod flux;
 mod jacobian;
 mod optical_depth;

@@ -98,7 +98,7 @@ struct Cumulate<'a, F> {
 impl<F: Fn(usize, f64, f64, f64) -> f64> crate::simd::Kernel for Cumulate<'_, F> {
     type Output = ();
     #[inline(always)]
-    fn run(self) {
+    fn run<const FMA: bool>(self) {
         let Cumulate {
             tau,
             nwave,

@@ -251,8 +251,16 @@ struct BlockIntensity<'a, 'b> {
 impl crate::simd::Kernel for BlockIntensity<'_, '_> {
     type Output = ();
     #[inline(always)]
-    fn run(self) {
-        block_intensity_body(self.col, self.nl, self.mu, self.scheme, self.w0, self.n, self.res);
+    fn run<const FMA: bool>(self) {
+        block_intensity_body(
+            self.col,
+            self.nl,
+            self.mu,
+            self.scheme,
+            self.w0,
+            self.n,
+            self.res,
+        );
     }
 }
 

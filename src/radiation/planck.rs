@@ -41,12 +41,21 @@ pub const PLANCK_C1: f64 = C1.hi;
 pub const PLANCK_C2: f64 = C2.hi;
 
 // hi + lo pairs from scripts/gen_reference.py (tests/data/planck_constants.txt).
-const C1: Dd = Dd::new(f64::from_bits(0x3ee8_fa5c_ff25_678e), 3.768_008_884_422_376e-22);
-const C2: Dd = Dd::new(f64::from_bits(0x3ff7_053a_e731_ed22), 8.967_968_474_929_929e-18);
+const C1: Dd = Dd::new(
+    f64::from_bits(0x3ee8_fa5c_ff25_678e),
+    3.768_008_884_422_376e-22,
+);
+const C2: Dd = Dd::new(
+    f64::from_bits(0x3ff7_053a_e731_ed22),
+    8.967_968_474_929_929e-18,
+);
 /// 2 h c² · 10¹⁶: B_λ per micron with λ in micron.
 const C1_UM: Dd = Dd::new(f64::from_bits(0x423b_bb2b_5917_b806), -1.447_854_55e-7);
 /// h c / k in micron K.
-const C2_UM: Dd = Dd::new(f64::from_bits(0x40cc_19e2_6738_71f8), 9.678_511_210_690_03e-14);
+const C2_UM: Dd = Dd::new(
+    f64::from_bits(0x40cc_19e2_6738_71f8),
+    9.678_511_210_690_03e-14,
+);
 
 /// Above this x = c₂ν̃/T the result is 0 for any finite numerator (< 2^1024).
 const X_ZERO: f64 = 2000.0;
@@ -87,16 +96,29 @@ fn exp_neg_split(x_hi: f64, x_lo: f64) -> (f64, i32) {
 #[inline(always)]
 fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
     if x_hi < 700.0 {
-        let e = libm::expm1(x_hi);
-        num / (e + (1.0 + e) * x_lo)
+        quot_fast(num, x_hi, x_lo)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
         // keep m·num normal before the final power of two
-        let (num, j) = if num > 1e300 { (num * 5.421_010_862_427_522e-20, j - 64) } else { (num, j) };
+        let (num, j) = if num > 1e300 {
+            (num * 5.421_010_862_427_522e-20, j - 64)
+        } else {
+            (num, j)
+        };
         libm::scalbn(num * m, -j)
     } else {
         0.0
     }
+}
+
+/// num / (expm1(x_hi) + (1 + expm1(x_hi)) x_lo) for 0 < x_hi < 700, with the
+/// branch-free, vectorisable expm1 of `emission/exp.rs` (≤ 2 ulp against
+/// `f64::exp_m1`): the path of every physical element, shared by the scalar
+/// functions and the dispatched 2-D rows (so they stay bitwise equal).
+#[inline(always)]
+fn quot_fast(num: f64, x_hi: f64, x_lo: f64) -> f64 {
+    let e = crate::emission::exp::expm1_pos(x_hi);
+    num / (e + (1.0 + e) * x_lo)
 }
 
 /// Planck intensity per unit wavenumber, B(ν̃, T) = 2 h c² ν̃³ / (exp(h c ν̃ / k T) − 1),
@@ -187,7 +209,11 @@ fn dt_quot(num: f64, x_hi: f64, x_lo: f64, temp: f64) -> f64 {
         (num / e) * (xt / f)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
-        let (num, j) = if num > 1e300 { (num * 5.421_010_862_427_522e-20, j - 64) } else { (num, j) };
+        let (num, j) = if num > 1e300 {
+            (num * 5.421_010_862_427_522e-20, j - 64)
+        } else {
+            (num, j)
+        };
         libm::scalbn((num * m) * xt, -j)
     } else {
         0.0
@@ -246,7 +272,10 @@ fn check_grid(wn: &[f64], temp: &[f64], out_len: usize) -> crate::Result<()> {
     if wn.is_empty() || temp.is_empty() {
         return Err(Error::BadLength);
     }
-    ensure_len(out_len, wn.len().checked_mul(temp.len()).ok_or(Error::BadLength)?)?;
+    ensure_len(
+        out_len,
+        wn.len().checked_mul(temp.len()).ok_or(Error::BadLength)?,
+    )?;
     ensure_finite(wn)?;
     ensure_finite(temp)?;
     if wn.iter().any(|&w| w < 0.0) || temp.iter().any(|&t| t <= 0.0) {
@@ -306,10 +335,47 @@ fn planck_one(num: f64, w: f64, c: Dd) -> f64 {
     planck_quot(num, x_hi, x_lo)
 }
 
+/// One row of [`planck_wn_2d`] at the active SIMD level (`crate::simd`).
 fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64]) {
-    let c = dd_over(C2, t);
-    for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
-        *o = planck_one(n, w, c);
+    crate::simd::dispatch(PlanckRow { wn, num, t, row });
+}
+
+/// The arguments of [`planck_row`] as a dispatched kernel.
+struct PlanckRow<'a> {
+    wn: &'a [f64],
+    num: &'a [f64],
+    t: f64,
+    row: &'a mut [f64],
+}
+
+impl crate::simd::Kernel for PlanckRow<'_> {
+    type Output = ();
+    /// Chunks of 64: the branch-free fast path ([`quot_fast`]) for every
+    /// element, then [`planck_one`] again for the whole chunk when one element
+    /// needs another path (ν̃ = 0, x ≥ 700). Both give the same bits on the
+    /// fast path, so the result equals the scalar function.
+    #[inline(always)]
+    fn run<const FMA: bool>(self) {
+        let c = dd_over(C2, self.t);
+        let chunks = self
+            .row
+            .chunks_mut(64)
+            .zip(self.wn.chunks(64).zip(self.num.chunks(64)));
+        for (o, (w, n)) in chunks {
+            let mut slow = false;
+            for ((o, &w), &n) in o.iter_mut().zip(w).zip(n) {
+                // dd_times(c, w), with the product fused where FMA exists
+                let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
+                let (x_hi, x_lo) = (p, e + c.lo * w);
+                *o = quot_fast(n, x_hi, x_lo);
+                slow |= (x_hi >= 700.0) | (w == 0.0);
+            }
+            if slow {
+                for ((o, &w), &n) in o.iter_mut().zip(w).zip(n) {
+                    *o = planck_one(n, w, c);
+                }
+            }
+        }
     }
 }
 

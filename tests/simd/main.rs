@@ -5,9 +5,7 @@
 //! vector width or of the 64-wide blocks), itop > 0, per-wavenumber ideep,
 //! thin and thick layers (both LINEAR branches), seeded.
 use respect::simd::{available, with_level, SimdLevel};
-use respect::{
-    flux, intensity, optical_depth, optical_depth_pressure, Angles, Column, RtScheme,
-};
+use respect::{flux, intensity, optical_depth, optical_depth_pressure, Angles, Column, RtScheme};
 
 /// Deterministic uniform [0, 1) (splitmix64).
 fn uniform(n: usize, seed: u64) -> Vec<f64> {
@@ -54,7 +52,9 @@ fn column() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let ext = (0..NL * NW)
         .map(|i| 10f64.powf(-5.0 * u[i] + 8.0 * (i / NW) as f64 / NL as f64 - 7.0))
         .collect();
-    let alt = (0..NL).map(|k| 1e7 * (1.0 - k as f64 / NL as f64)).collect();
+    let alt = (0..NL)
+        .map(|k| 1e7 * (1.0 - k as f64 / NL as f64))
+        .collect();
     let b = uniform(NL * NW, 5).iter().map(|v| 1.0 + v).collect();
     (ext, alt, b)
 }
@@ -65,7 +65,10 @@ fn levels_are_detected_consistently() {
     assert_eq!(avail[0], SimdLevel::Portable);
     assert_eq!(*avail.last().unwrap(), respect::simd::detected());
     for &l in SimdLevel::ALL.iter() {
-        assert_eq!(with_level(l, respect::simd::active), l.min(respect::simd::detected()));
+        assert_eq!(
+            with_level(l, respect::simd::active),
+            l.min(respect::simd::detected())
+        );
     }
     eprintln!("levels available here: {avail:?}");
 }
@@ -127,4 +130,28 @@ fn intensity_and_flux_identical() {
             }
         }
     }
+}
+
+#[test]
+fn planck_wn_2d_identical_and_equal_to_scalar() {
+    // wavenumbers across the Rayleigh–Jeans, peak and Wien regimes, the
+    // x ≥ 700 path and ν̃ = 0 (both fall back inside a chunk), odd length
+    let mut wn: Vec<f64> = uniform(301, 3)
+        .iter()
+        .map(|u| 10f64.powf(8.0 * u - 3.0))
+        .collect();
+    wn[17] = 0.0;
+    wn[200] = 5e5;
+    let temp = [1.0, 30.0, 300.0, 1234.5, 3000.0, 1e5];
+    same_at_every_level("planck_wn_2d", || {
+        let mut out = vec![0.0; wn.len() * temp.len()];
+        respect::planck_wn_2d(&wn, &temp, &mut out).unwrap();
+        for (l, &t) in temp.iter().enumerate() {
+            for (i, &w) in wn.iter().enumerate() {
+                let s = respect::planck_wn(w, t);
+                assert_eq!(out[l * wn.len() + i].to_bits(), s.to_bits(), "{w} {t}");
+            }
+        }
+        bits(&out)
+    });
 }
