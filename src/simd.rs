@@ -36,6 +36,7 @@ impl SimdLevel {
     /// All levels, lowest first.
     pub const ALL: [SimdLevel; 3] = [SimdLevel::Portable, SimdLevel::Avx2, SimdLevel::Avx512];
 
+    #[cfg_attr(not(all(feature = "std", target_arch = "x86_64")), allow(dead_code))]
     fn from_u8(v: u8) -> SimdLevel {
         match v {
             2 => SimdLevel::Avx512,
