@@ -2,7 +2,8 @@
 //! paper's grid (61 layers × 17,000 wavenumbers; benches/emission.rs's column):
 //! intensity (TRAPEZOID, LINEAR; 5 angles), optical depth, Planck 2-D next to
 //! a plain fill of the same buffer (the memory-bound limit), E1/E2/E3 arrays,
-//! and the full column (Planck + optical depth + intensity + flux).
+//! the full column (Planck + optical depth + intensity + flux) and its scaling
+//! in nwave and nlayers, and node-mode disk integration vs grid size.
 //! Run: cargo bench --bench simd -- --warm-up-time 1 --measurement-time 3
 //! Levels are forced with respect::simd::with_level.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -171,6 +172,31 @@ fn bench(c: &mut Criterion) {
         let mut s = ColumnBuffers::new(nl, NW);
         g.bench_function(BenchmarkId::new("nlayers", nl), |b| {
             b.iter(|| full_column(black_box(&ext), &alt, &wn, &temp, &mut s))
+        });
+    }
+    g.finish();
+    // disk integration (node mode) vs grid size: 8 slices, 3 nodes, 1000 wn, 10 phases
+    let mut g = c.benchmark_group("disk_nodes_scaling");
+    g.sample_size(10);
+    let (nslice, nodes, nwave) = (8, [0.2, 0.5, 0.9], 1000);
+    let inodes: Vec<f64> = uniform(nslice * nodes.len() * nwave, 11);
+    let phase: Vec<f64> = (0..10).map(|i| i as f64 / 10.0).collect();
+    let mut f = vec![0.0; phase.len() * nwave];
+    for (nlat, nlon) in [(8, 16), (16, 32), (32, 64), (64, 128), (128, 256)] {
+        let grid = respect::DiskGrid { nlat, nlon };
+        g.bench_function(BenchmarkId::new("cells", nlat * nlon), |b| {
+            b.iter(|| {
+                respect::disk_flux_nodes(
+                    &grid,
+                    nslice,
+                    &nodes,
+                    black_box(&inodes),
+                    nwave,
+                    &phase,
+                    &mut f,
+                )
+                .unwrap()
+            })
         });
     }
     g.finish();
