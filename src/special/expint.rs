@@ -218,8 +218,86 @@ fn cont_frac(n: i32, x: f64) -> f64 {
 /// ```
 pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     crate::error::ensure_len(out.len(), xs.len())?;
-    for (o, &x) in out.iter_mut().zip(xs) {
-        *o = expn(n, x);
+    if n < 1 {
+        for (o, &x) in out.iter_mut().zip(xs) {
+            *o = expn(n, x);
+        }
+        return Ok(());
+    }
+    for (o, x) in out.chunks_mut(CHUNK).zip(xs.chunks(CHUNK)) {
+        crate::simd::dispatch(CfChunk { n, xs: x, out: o });
     }
     Ok(())
+}
+
+/// Lanes of the vectorised continued fraction.
+const CHUNK: usize = 64;
+
+/// One chunk of [`expn_array`] (n ≥ 1) at the active SIMD level: the lanes
+/// with 1 < x ≤ 700 run the backward continued fraction of [`cont_frac`]
+/// side by side, all to the depth of the smallest such x (deeper than a lane
+/// needs only lowers its truncation error), with the rescaling as a select,
+/// and e^(−x) from the vectorisable `exp_neg` of emission/exp.rs; every
+/// other lane (x ≤ 1, x > 700, special values) is then the scalar [`expn`].
+/// Not bitwise equal to the scalar function: tested to the same 4-ulp bound
+/// against the mpmath tables at every level (tests/simd).
+struct CfChunk<'a> {
+    n: i32,
+    xs: &'a [f64],
+    out: &'a mut [f64],
+}
+
+impl crate::simd::Kernel for CfChunk<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const FMA: bool>(self) {
+        let CfChunk { n, xs, out } = self;
+        let m = xs.len().min(out.len()).min(CHUNK);
+        let (xs, out) = (&xs[..m], &mut out[..m]);
+        let nf = f64::from(n);
+        let mut xmin = f64::INFINITY;
+        let mut any = false;
+        for &x in xs {
+            let cf = (x > 1.0) & (x <= 700.0);
+            xmin = if cf && x < xmin { x } else { xmin };
+            any |= cf;
+        }
+        if any {
+            let depth = cf_depth(xmin);
+            let mut p = [0.0f64; CHUNK];
+            let mut q = [1.0f64; CHUNK];
+            let mut xn = [0.0f64; CHUNK];
+            let (p, q, xn) = (&mut p[..m], &mut q[..m], &mut xn[..m]);
+            let df = f64::from(depth);
+            for ((p, xn), &x) in p.iter_mut().zip(xn.iter_mut()).zip(xs) {
+                // x ≤ 1 lanes compute a harmless value, replaced below
+                *xn = x + nf;
+                *p = *xn + 2.0 * df;
+            }
+            let mut k = depth;
+            while k >= 1 {
+                let kf = f64::from(k);
+                let a = -kf * (nf + kf - 1.0);
+                let b2 = 2.0 * (kf - 1.0);
+                for ((p, q), &xn) in p.iter_mut().zip(q.iter_mut()).zip(xn.iter()) {
+                    let next = (xn + b2) * *p + a * *q;
+                    // exact power-of-two rescaling keeps the recurrence in range
+                    let big = next.abs() > 1e150;
+                    const S: f64 = 1.0 / 1.157_920_892_373_162e77; // 2^-256
+                    let s = if big { S } else { 1.0 };
+                    *q = *p * s;
+                    *p = next * s;
+                }
+                k -= 1;
+            }
+            for ((o, &x), (&p, &q)) in out.iter_mut().zip(xs).zip(p.iter().zip(q.iter())) {
+                *o = crate::emission::exp::exp_neg(-x) * (q / p);
+            }
+        }
+        for (o, &x) in out.iter_mut().zip(xs) {
+            if !((x > 1.0) & (x <= 700.0)) {
+                *o = expn(n, x);
+            }
+        }
+    }
 }

@@ -155,3 +155,101 @@ fn planck_wn_2d_identical_and_equal_to_scalar() {
         bits(&out)
     });
 }
+
+/// Error of `got` in ulps of the exact value hi + lo (tests/special's measure).
+fn ulp_err(got: f64, hi: f64, lo: f64) -> f64 {
+    if got == hi && lo == 0.0 {
+        return 0.0;
+    }
+    let ulp = if hi.is_normal() {
+        let e = ((hi.abs().to_bits() >> 52) as i64) - 1023 - 52;
+        if e >= -1022 {
+            f64::from_bits(((e + 1023) as u64) << 52)
+        } else {
+            f64::from_bits(1u64 << (e + 1074))
+        }
+    } else {
+        f64::from_bits(1)
+    };
+    ((got - hi) - lo).abs() / ulp
+}
+
+#[test]
+fn expn_array_within_4_ulp_of_mpmath_at_every_level() {
+    // (n, x, hi, lo) of tests/data/expn.txt (50-digit mpmath), in file order:
+    // chunks then mix the continued-fraction range with the series range.
+    let rows: Vec<(i32, f64, f64, f64)> = include_str!("../data/expn.txt")
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            let h = |s: &str| f64::from_bits(u64::from_str_radix(s, 16).unwrap());
+            (
+                f[1].parse().unwrap(),
+                h(f[2]),
+                h(f[3]),
+                f[4].parse().unwrap(),
+            )
+        })
+        .collect();
+    for n in [1, 2, 3, 4, 5, 10, 20, 50] {
+        let sel: Vec<&(i32, f64, f64, f64)> = rows.iter().filter(|r| r.0 == n).collect();
+        let xs: Vec<f64> = sel.iter().map(|r| r.1).collect();
+        for &level in available() {
+            let mut out = vec![0.0; xs.len()];
+            with_level(level, || respect::expn_array(n, &xs, &mut out)).unwrap();
+            let (mut worst, mut at) = (0f64, 0.0);
+            for (r, &o) in sel.iter().zip(&out) {
+                let e = ulp_err(o, r.2, r.3);
+                if e > worst {
+                    (worst, at) = (e, r.1);
+                }
+            }
+            eprintln!(
+                "expn_array n = {n} at {level:?}: {} values, max {worst:.3} ulp (x = {at:e})",
+                xs.len()
+            );
+            assert!(
+                worst <= 4.0,
+                "expn_array n = {n} at {level:?}: {worst} ulp at x = {at:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn expn_array_matches_scalar_outside_the_cf_range() {
+    // x ≤ 1, x > 700, 0, inf and NaN lanes are the scalar function itself
+    let mut xs: Vec<f64> = uniform(257, 21)
+        .iter()
+        .map(|u| 10f64.powf(6.0 * u - 4.0))
+        .collect();
+    xs.extend([
+        0.0,
+        1.0,
+        700.0,
+        700.5,
+        745.0,
+        800.0,
+        f64::INFINITY,
+        f64::NAN,
+        -1.0,
+    ]);
+    for n in [1, 2, 3] {
+        for &level in available() {
+            let mut out = vec![0.0; xs.len()];
+            with_level(level, || respect::expn_array(n, &xs, &mut out)).unwrap();
+            for (&x, &o) in xs.iter().zip(&out) {
+                let s = respect::expn(n, x);
+                if !(x > 1.0 && x <= 700.0) {
+                    assert_eq!(o.to_bits(), s.to_bits(), "n {n} x {x} {level:?}");
+                } else {
+                    assert!(
+                        ((o - s) / s).abs() < 8.0 * f64::EPSILON,
+                        "n {n} x {x}: {o} vs {s}"
+                    );
+                }
+            }
+        }
+    }
+}
