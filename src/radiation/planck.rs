@@ -10,7 +10,9 @@
 //! argument error is not amplified by x in the Wien limit.
 //! - x < 700: B = c₁ν̃³ / expm1(x), with expm1(x_hi + x_lo) =
 //!   expm1(x_hi) + (1 + expm1(x_hi)) x_lo (accurate in the Rayleigh–Jeans
-//!   limit, where expm1(x) ≈ x);
+//!   limit, where expm1(x) ≈ x); expm1(x_hi) by the branch-free
+//!   `emission::exp::expm1_pos`, so `planck_wn_2d` rows run in SIMD lanes
+//!   (runtime dispatch, `crate::simd`) with the scalar function's bits;
 //! - x ≥ 700: B = c₁ν̃³ e^(−x) with e^(−x) = 2^(−j) e^(−r), r = x − j ln 2 in
 //!   dd, the power of two applied last, so values down to the subnormal range
 //!   are returned (no inf/NaN for x up to 1e6 and beyond; 0 only where the

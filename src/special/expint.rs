@@ -20,6 +20,9 @@
 //! Special cases: E₀(x) = e^(−x)/x; Eₙ(0) = 1/(n−1) for n ≥ 2 and +∞ for
 //! n ≤ 1; Eₙ(+∞) = 0; NaN for n < 0, x < 0 or NaN x.
 //!
+//! `expn_array` runs the continued-fraction range in SIMD lanes (`CfChunk`,
+//! runtime dispatch by `crate::simd`), tested at every level (tests/simd).
+//!
 //! Accuracy (tests/special/expint.rs against 50-digit mpmath tables):
 //! at most 4 ulp for n = 1, 2, 3 over x ∈ [1e-300, 745] (normal results),
 //! subnormal results within 2 units of 2^-1074; spot checks n = 0, 4, 5, 10,
@@ -207,7 +210,10 @@ fn cont_frac(n: i32, x: f64) -> f64 {
 }
 
 /// Fills `out[i] = Eₙ(xs[i])` (see [`expn`]); invalid values give NaN
-/// elements, as in the scalar function.
+/// elements, as in the scalar function. For n ≥ 1 the elements with
+/// 1 < x ≤ 700 are computed 64 at a time with SIMD (the same continued
+/// fraction, possibly deeper; same 4-ulp bound, not always the scalar bits);
+/// all others are the scalar function.
 ///
 /// Errors: `BadLength` when `out.len() != xs.len()` (then `out` is untouched).
 ///
