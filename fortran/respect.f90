@@ -49,6 +49,8 @@ module respect
   public :: respect_tp_isothermal_jacobian
   public :: respect_disk_weights
   public :: respect_disk_flux_nodes
+  public :: respect_disk_flux_scratch_len
+  public :: respect_disk_flux
   public :: respect_optical_depth
   public :: respect_optical_depth_pressure
   public :: respect_intensity
@@ -252,6 +254,57 @@ module respect
       real(c_double), intent(inout) :: out(*)
       integer(c_int) :: res
     end function respect_disk_flux_nodes
+
+    ! Scratch length (doubles) that [`respect_disk_flux`] needs for these sizes
+    ! (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count.
+    function respect_disk_flux_scratch_len(nlat, nlon, nslice, nwave, nphase, nnode) bind(C, &
+        name="respect_disk_flux_scratch_len") result(res)
+      import :: c_size_t
+      integer(c_size_t), value :: nlat
+      integer(c_size_t), value :: nlon
+      integer(c_size_t), value :: nslice
+      integer(c_size_t), value :: nwave
+      integer(c_size_t), value :: nphase
+      integer(c_size_t), value :: nnode
+      integer(c_size_t) :: res
+    end function respect_disk_flux_scratch_len
+
+    ! Disk-integrated flux `out[nphase][nwave]` of a planet of `nslice`
+    ! plane-parallel column slices (`tau`, `bbody` `[nslice][nlayers][nwave]`,
+    ! `ideep` `[nslice][nwave]` or NULL for the bottom layer, top layer `itop`,
+    ! `scheme` `RESPECT_RT_TRAPEZOID` or `RESPECT_RT_LINEAR`) on an `nlat` ×
+    ! `nlon` grid (`nslice` divides `nlon`; slice s is centred at longitude
+    ! −π + 2π s/nslice, eastward from the sub-stellar point), at orbital phases
+    ! `phase` ∈ [0, 1). `nnode` = 0: exact mode (every cell's μ); otherwise the
+    ! intensity at `nnode` Gauss–Legendre nodes (≤ 64), interpolated in μ.
+    ! `scratch` holds `respect_disk_flux_scratch_len(...)` doubles (`nscratch`).
+    ! A uniform planet of intensity I gives π I.
+    !
+    ! # Safety
+    ! Every pointer must point to the number of elements given above (NULL is
+    ! reported, except `ideep`, which is optional).
+    function respect_disk_flux(nlat, nlon, nslice, tau, bbody, nlayers, nwave, ideep, itop, &
+        scheme, nnode, phase, nphase, scratch, nscratch, out) bind(C, &
+        name="respect_disk_flux") result(res)
+      import :: c_double, c_int, c_int32_t, c_size_t
+      integer(c_size_t), value :: nlat
+      integer(c_size_t), value :: nlon
+      integer(c_size_t), value :: nslice
+      real(c_double), intent(in) :: tau(*)
+      real(c_double), intent(in) :: bbody(*)
+      integer(c_size_t), value :: nlayers
+      integer(c_size_t), value :: nwave
+      integer(c_int32_t), intent(in) :: ideep(*)
+      integer(c_size_t), value :: itop
+      integer(c_int32_t), value :: scheme
+      integer(c_size_t), value :: nnode
+      real(c_double), intent(in) :: phase(*)
+      integer(c_size_t), value :: nphase
+      real(c_double), intent(inout) :: scratch(*)
+      integer(c_size_t), value :: nscratch
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_disk_flux
 
     ! Optical depth from extinction (cm⁻¹, `[nlayers][nwave]`) over altitude (cm,
     ! strictly decreasing, `nlayers`), trapezoid-cumulated from layer `itop`, with

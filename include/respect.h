@@ -170,6 +170,26 @@ respect_status respect_disk_weights(size_t nlat, size_t nlon, size_t nslice, con
 // `nphase`; `out`: `nphase * nwave` (NULL is reported).
 respect_status respect_disk_flux_nodes(size_t nlat, size_t nlon, size_t nslice, const double *nodes, size_t nnode, const double *inodes, size_t nwave, const double *phase, size_t nphase, double *out);
 
+// Scratch length (doubles) that [`respect_disk_flux`] needs for these sizes
+// (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count.
+size_t respect_disk_flux_scratch_len(size_t nlat, size_t nlon, size_t nslice, size_t nwave, size_t nphase, size_t nnode);
+
+// Disk-integrated flux `out[nphase][nwave]` of a planet of `nslice`
+// plane-parallel column slices (`tau`, `bbody` `[nslice][nlayers][nwave]`,
+// `ideep` `[nslice][nwave]` or NULL for the bottom layer, top layer `itop`,
+// `scheme` `RESPECT_RT_TRAPEZOID` or `RESPECT_RT_LINEAR`) on an `nlat` ×
+// `nlon` grid (`nslice` divides `nlon`; slice s is centred at longitude
+// −π + 2π s/nslice, eastward from the sub-stellar point), at orbital phases
+// `phase` ∈ [0, 1). `nnode` = 0: exact mode (every cell's μ); otherwise the
+// intensity at `nnode` Gauss–Legendre nodes (≤ 64), interpolated in μ.
+// `scratch` holds `respect_disk_flux_scratch_len(...)` doubles (`nscratch`).
+// A uniform planet of intensity I gives π I.
+//
+// # Safety
+// Every pointer must point to the number of elements given above (NULL is
+// reported, except `ideep`, which is optional).
+respect_status respect_disk_flux(size_t nlat, size_t nlon, size_t nslice, const double *tau, const double *bbody, size_t nlayers, size_t nwave, const int32_t *ideep, size_t itop, int32_t scheme, size_t nnode, const double *phase, size_t nphase, double *scratch, size_t nscratch, double *out);
+
 // Optical depth from extinction (cm⁻¹, `[nlayers][nwave]`) over altitude (cm,
 // strictly decreasing, `nlayers`), trapezoid-cumulated from layer `itop`, with
 // the Pyrat Bay `tau_max` cut: writes `tau` `[nlayers][nwave]` and `ideep`

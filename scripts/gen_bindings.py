@@ -34,6 +34,7 @@ RETURNS = {
     "respect_status": ("_I32", "integer(c_int)", "c_int"),
     "double": ("_D", "real(c_double)", "c_double"),
     "const char *": ("_STR", "type(c_ptr)", "c_ptr"),
+    "size_t": ("_SZ", "integer(c_size_t)", "c_size_t"),
 }
 
 PROTO = re.compile(r"^(?P<ret>[A-Za-z_][\w ]*?\**)\s*\b(?P<name>respect_\w+)\((?P<args>[^)]*)\);$")

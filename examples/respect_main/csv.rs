@@ -19,7 +19,12 @@ pub struct PhaseSpectra {
     pub err: Vec<f64>,
 }
 
-const COLUMNS: [&str; 4] = ["orbital_phase", "wavelength_um", "flux_ratio", "flux_ratio_err"];
+const COLUMNS: [&str; 4] = [
+    "orbital_phase",
+    "wavelength_um",
+    "flux_ratio",
+    "flux_ratio_err",
+];
 
 /// Parses the CSV text; errors name the file and line.
 pub fn parse(name: &str, text: &str) -> Result<PhaseSpectra, String> {
@@ -35,19 +40,22 @@ pub fn parse(name: &str, text: &str) -> Result<PhaseSpectra, String> {
         let Some(cols) = idx else {
             let mut found = [0; 4];
             for (k, want) in COLUMNS.iter().enumerate() {
-                found[k] = fields
-                    .iter()
-                    .position(|f| f == want)
-                    .ok_or_else(|| format!("{name}:{lineno}: header lacks column `{want}` (have: {line})"))?;
+                found[k] = fields.iter().position(|f| f == want).ok_or_else(|| {
+                    format!("{name}:{lineno}: header lacks column `{want}` (have: {line})")
+                })?;
             }
             idx = Some(found);
             continue;
         };
         let mut v = [0.0; 4];
         for (k, &c) in cols.iter().enumerate() {
-            let f = fields
-                .get(c)
-                .ok_or_else(|| format!("{name}:{lineno}: expected at least {} fields, found {}", c + 1, fields.len()))?;
+            let f = fields.get(c).ok_or_else(|| {
+                format!(
+                    "{name}:{lineno}: expected at least {} fields, found {}",
+                    c + 1,
+                    fields.len()
+                )
+            })?;
             v[k] = f
                 .parse::<f64>()
                 .map_err(|_| format!("{name}:{lineno}: `{f}` is not a number ({})", COLUMNS[k]))?;
@@ -56,13 +64,22 @@ pub fn parse(name: &str, text: &str) -> Result<PhaseSpectra, String> {
             }
         }
         if !(0.0..1.0).contains(&v[0]) {
-            return Err(format!("{name}:{lineno}: orbital_phase {} outside [0, 1)", v[0]));
+            return Err(format!(
+                "{name}:{lineno}: orbital_phase {} outside [0, 1)",
+                v[0]
+            ));
         }
         if v[1] <= 0.0 {
-            return Err(format!("{name}:{lineno}: wavelength_um {} must be positive", v[1]));
+            return Err(format!(
+                "{name}:{lineno}: wavelength_um {} must be positive",
+                v[1]
+            ));
         }
         if v[3] <= 0.0 {
-            return Err(format!("{name}:{lineno}: flux_ratio_err {} must be positive", v[3]));
+            return Err(format!(
+                "{name}:{lineno}: flux_ratio_err {} must be positive",
+                v[3]
+            ));
         }
         rows.push((lineno, v));
     }
@@ -86,7 +103,10 @@ pub fn parse(name: &str, text: &str) -> Result<PhaseSpectra, String> {
         let iw = wavelength.iter().position(|&w| w == v[1]).unwrap_or(0);
         let k = ip * nw + iw;
         if !flux[k].is_nan() {
-            return Err(format!("{name}:{lineno}: duplicate (phase {}, wavelength {})", v[0], v[1]));
+            return Err(format!(
+                "{name}:{lineno}: duplicate (phase {}, wavelength {})",
+                v[0], v[1]
+            ));
         }
         flux[k] = v[2];
         err[k] = v[3];
@@ -98,7 +118,12 @@ pub fn parse(name: &str, text: &str) -> Result<PhaseSpectra, String> {
             wavelength[k % nw]
         ));
     }
-    Ok(PhaseSpectra { phase, wavelength, flux, err })
+    Ok(PhaseSpectra {
+        phase,
+        wavelength,
+        flux,
+        err,
+    })
 }
 
 /// Reads and parses a CSV file.
@@ -116,7 +141,12 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), String> {
 }
 
 /// CSV text of named `[nphase][nwave]` columns.
-pub fn format_columns(comment: &str, phase: &[f64], wavelength: &[f64], cols: &[(&str, &[f64])]) -> String {
+pub fn format_columns(
+    comment: &str,
+    phase: &[f64],
+    wavelength: &[f64],
+    cols: &[(&str, &[f64])],
+) -> String {
     let mut s = String::new();
     for l in comment.lines() {
         let _ = writeln!(s, "# {l}");
@@ -153,7 +183,9 @@ mod tests {
         assert!(e.contains("outside"), "{e}");
         let e = parse("f", &format!("{h}0.1,1.0,1e-4,1e-5\n0.2,2.0,1e-4,1e-5\n")).unwrap_err();
         assert!(e.contains("not a full grid"), "{e}");
-        assert!(parse("f", "a,b\n1,2\n").unwrap_err().contains("header lacks"));
+        assert!(parse("f", "a,b\n1,2\n")
+            .unwrap_err()
+            .contains("header lacks"));
         let ok = parse("f", &format!("{h}0.2,1.0,1,0.1\n0.1,1.0,2,0.2\n")).unwrap();
         assert_eq!(ok.phase, vec![0.1, 0.2]);
         assert_eq!(ok.flux, vec![2.0, 1.0]);

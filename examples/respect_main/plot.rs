@@ -26,7 +26,11 @@ pub struct CurvePanel {
 }
 
 fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = vals.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (lo, hi) = vals
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     let pad = 0.08 * (hi - lo).max(1e-12);
     (lo - pad, hi + pad)
 }
@@ -35,16 +39,19 @@ const PPM: f64 = 1e6;
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
-fn spectrum<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, p: &SpectrumPanel) -> DrawResult
+fn spectrum<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    p: &SpectrumPanel,
+) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
-    let all = p
-        .disk
-        .iter()
-        .chain(p.local.unwrap_or(&[]))
-        .copied()
-        .chain(p.resolved.iter().zip(p.resolved_err).flat_map(|(r, e)| [r - e, r + e]));
+    let all = p.disk.iter().chain(p.local.unwrap_or(&[])).copied().chain(
+        p.resolved
+            .iter()
+            .zip(p.resolved_err)
+            .flat_map(|(r, e)| [r - e, r + e]),
+    );
     let (lo, hi) = range(all.map(|v| v * PPM));
     let (w0, w1) = range(p.wavelength.iter().copied());
     let mut chart = ChartBuilder::on(area)
@@ -53,15 +60,27 @@ where
         .x_label_area_size(32)
         .y_label_area_size(56)
         .build_cartesian_2d(w0..w1, lo..hi)?;
-    chart.configure_mesh().x_desc("wavelength (µm)").y_desc("Fp/Fs (ppm)").draw()?;
-    let xy = |v: &[f64]| p.wavelength.iter().zip(v).map(|(&w, &f)| (w, f * PPM)).collect::<Vec<_>>();
+    chart
+        .configure_mesh()
+        .x_desc("wavelength (µm)")
+        .y_desc("Fp/Fs (ppm)")
+        .draw()?;
+    let xy = |v: &[f64]| {
+        p.wavelength
+            .iter()
+            .zip(v)
+            .map(|(&w, &f)| (w, f * PPM))
+            .collect::<Vec<_>>()
+    };
     chart
         .draw_series(LineSeries::new(xy(p.disk), BLUE.stroke_width(2)))?
         .label("disk-integrated")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLUE));
-    chart.draw_series(p.wavelength.iter().zip(p.resolved).zip(p.resolved_err).map(|((&w, &r), &e)| {
-        ErrorBar::new_vertical(w, (r - e) * PPM, r * PPM, (r + e) * PPM, RED.filled(), 3)
-    }))?;
+    chart.draw_series(p.wavelength.iter().zip(p.resolved).zip(p.resolved_err).map(
+        |((&w, &r), &e)| {
+            ErrorBar::new_vertical(w, (r - e) * PPM, r * PPM, (r + e) * PPM, RED.filled(), 3)
+        },
+    ))?;
     chart
         .draw_series(LineSeries::new(xy(p.resolved), RED.stroke_width(2)))?
         .label("resolved ± 1σ")
@@ -72,15 +91,28 @@ where
             .label("local truth")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLACK));
     }
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
     Ok(())
 }
 
-fn curve<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, c: &CurvePanel) -> DrawResult
+fn curve<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    c: &CurvePanel,
+) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
-    let all = c.flux.iter().zip(&c.err).flat_map(|(f, e)| [f - e, f + e]).chain(c.model.iter().copied());
+    let all = c
+        .flux
+        .iter()
+        .zip(&c.err)
+        .flat_map(|(f, e)| [f - e, f + e])
+        .chain(c.model.iter().copied());
     let (lo, hi) = range(all.map(|v| v * PPM));
     let mut chart = ChartBuilder::on(area)
         .caption(&c.title, ("sans-serif", 16))
@@ -88,27 +120,57 @@ where
         .x_label_area_size(32)
         .y_label_area_size(56)
         .build_cartesian_2d(0f64..1f64, lo..hi)?;
-    chart.configure_mesh().x_desc("orbital phase").y_desc("Fp/Fs (ppm)").draw()?;
     chart
-        .draw_series(c.phase.iter().zip(&c.flux).zip(&c.err).map(|((&p, &f), &e)| {
-            ErrorBar::new_vertical(p, (f - e) * PPM, f * PPM, (f + e) * PPM, BLUE.filled(), 4)
-        }))?
+        .configure_mesh()
+        .x_desc("orbital phase")
+        .y_desc("Fp/Fs (ppm)")
+        .draw()?;
+    chart
+        .draw_series(
+            c.phase
+                .iter()
+                .zip(&c.flux)
+                .zip(&c.err)
+                .map(|((&p, &f), &e)| {
+                    ErrorBar::new_vertical(
+                        p,
+                        (f - e) * PPM,
+                        f * PPM,
+                        (f + e) * PPM,
+                        BLUE.filled(),
+                        4,
+                    )
+                }),
+        )?
         .label("disk-integrated ± 1σ")
         .legend(|(x, y)| Circle::new((x + 8, y), 3, BLUE.filled()));
     chart
         .draw_series(LineSeries::new(
-            c.model_phase.iter().zip(&c.model).map(|(&p, &f)| (p, f * PPM)),
+            c.model_phase
+                .iter()
+                .zip(&c.model)
+                .map(|(&p, &f)| (p, f * PPM)),
             RED.stroke_width(2),
         ))?
         .label("order-2 fit")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED));
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
     Ok(())
 }
 
 /// Draws up to three spectrum panels (top row) and two phase-curve panels
 /// (bottom row) into an SVG file.
-pub fn draw(path: &Path, title: &str, spectra: &[SpectrumPanel], curves: &[CurvePanel]) -> DrawResult {
+pub fn draw(
+    path: &Path,
+    title: &str,
+    spectra: &[SpectrumPanel],
+    curves: &[CurvePanel],
+) -> DrawResult {
     let root = SVGBackend::new(path, (1500, 900)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;

@@ -22,6 +22,8 @@ API = {
     'respect_tp_isothermal_jacobian': (_I32, [_PD, _SZ, _PD, _PD, _PD], ('pressure', 'nlayers', 'params', 'temp_out', 'jac')),
     'respect_disk_weights': (_I32, [_SZ, _SZ, _SZ, _PD, _SZ, _PD, _SZ, _PD], ('nlat', 'nlon', 'nslice', 'nodes', 'nnode', 'phase', 'nphase', 'out')),
     'respect_disk_flux_nodes': (_I32, [_SZ, _SZ, _SZ, _PD, _SZ, _PD, _SZ, _PD, _SZ, _PD], ('nlat', 'nlon', 'nslice', 'nodes', 'nnode', 'inodes', 'nwave', 'phase', 'nphase', 'out')),
+    'respect_disk_flux_scratch_len': (_SZ, [_SZ, _SZ, _SZ, _SZ, _SZ, _SZ], ('nlat', 'nlon', 'nslice', 'nwave', 'nphase', 'nnode')),
+    'respect_disk_flux': (_I32, [_SZ, _SZ, _SZ, _PD, _PD, _SZ, _SZ, _PI32, _SZ, _I32, _SZ, _PD, _SZ, _PD, _SZ, _PD], ('nlat', 'nlon', 'nslice', 'tau', 'bbody', 'nlayers', 'nwave', 'ideep', 'itop', 'scheme', 'nnode', 'phase', 'nphase', 'scratch', 'nscratch', 'out')),
     'respect_optical_depth': (_I32, [_PD, _PD, _SZ, _SZ, _SZ, _D, _PD, _PI32], ('extinction', 'altitude', 'nlayers', 'nwave', 'itop', 'tau_max', 'tau', 'ideep')),
     'respect_optical_depth_pressure': (_I32, [_PD, _PD, _SZ, _SZ, _PD, _SZ, _SZ, _D, _PD, _PI32], ('kappa', 'pressure', 'nlayers', 'nwave', 'gravity', 'ngravity', 'itop', 'tau_max', 'tau', 'ideep')),
     'respect_intensity': (_I32, [_PD, _PD, _SZ, _SZ, _PI32, _SZ, _PD, _SZ, _I32, _PD], ('tau', 'bbody', 'nlayers', 'nwave', 'ideep', 'itop', 'mu', 'nmu', 'scheme', 'out')),

@@ -258,3 +258,97 @@ fn bad_input_is_refused_and_leaves_outputs_untouched() {
     assert_eq!(nm(&nodes, &bad, &[0.1], &mut f), Err(Error::NonFinite));
     assert_eq!(f, [7.0]);
 }
+
+/// Isothermal, optically thick slices of plane-parallel columns: π B in both
+/// modes, to the grid's discretisation error, falling as the grid is refined.
+#[test]
+fn isothermal_thick_columns_give_pi_b() {
+    use respect::{
+        disk_flux_columns, disk_flux_columns_scratch_len, ColumnSlices, DiskMode, RtScheme,
+    };
+    let (nslice, nlayers, nwave) = (8, 20, 3);
+    let mut tau = vec![0.0; nslice * nlayers * nwave];
+    let mut b = vec![0.0; tau.len()];
+    for s in 0..nslice {
+        for l in 0..nlayers {
+            for w in 0..nwave {
+                let k = (s * nlayers + l) * nwave + w;
+                tau[k] = 1e-4 * 10f64.powf(l as f64 * 6.0 / (nlayers - 1) as f64) * (w + 1) as f64;
+                b[k] = 5.0 + w as f64;
+            }
+        }
+        for w in 0..nwave {
+            tau[(s * nlayers) * nwave + w] = 0.0;
+        }
+    }
+    for scheme in [RtScheme::Linear, RtScheme::Trapezoid] {
+        let slices = ColumnSlices::new(&tau, &b, None, nslice, nwave, 0, scheme).unwrap();
+        let (mut first, mut prev) = (f64::INFINITY, f64::INFINITY);
+        for (nlat, nlon) in [(8, 16), (16, 32), (32, 64), (64, 128), (128, 256)] {
+            let grid = DiskGrid::new(nlat, nlon).unwrap();
+            let phase = [0.0, 0.3, 0.5];
+            let mut errs = [0.0; 2];
+            for (e, mode) in errs.iter_mut().zip([DiskMode::Exact, DiskMode::Nodes(6)]) {
+                let mut scratch =
+                    vec![0.0; disk_flux_columns_scratch_len(&grid, nslice, nwave, 3, mode)];
+                let mut f = vec![0.0; 3 * nwave];
+                disk_flux_columns(&grid, &slices, mode, &phase, &mut scratch, &mut f).unwrap();
+                *e = f
+                    .chunks(nwave)
+                    .flat_map(|r| {
+                        r.iter()
+                            .enumerate()
+                            .map(|(w, v)| (v / (PI * (5.0 + w as f64)) - 1.0).abs())
+                    })
+                    .fold(0.0, f64::max);
+            }
+            println!(
+                "{scheme:?} {nlat} x {nlon}: |F/(pi B) - 1| exact {:.3e}, 6 nodes {:.3e}",
+                errs[0], errs[1]
+            );
+            // an isothermal column has I(mu) = B exactly, so both modes agree
+            assert!((errs[0] - errs[1]).abs() < 1e-12);
+            if first.is_infinite() {
+                first = errs[0];
+            }
+            prev = errs[0];
+        }
+        // the terminator cuts cells differently at each resolution, so the
+        // error is not monotone at every phase; over a 16x refinement it must
+        // fall by more than first order would give
+        assert!(prev < first / 32.0 && prev < 1e-4, "{first} -> {prev}");
+    }
+}
+
+#[test]
+fn column_slices_refuse_bad_columns() {
+    use respect::{ColumnSlices, RtScheme};
+    let tau = [0.0, 1.0, 30.0, 0.0, 1.0, 30.0];
+    let b = [1.0; 6];
+    let lin = RtScheme::Linear;
+    assert!(ColumnSlices::new(&tau, &b, None, 2, 1, 0, lin).is_ok());
+    assert_eq!(
+        ColumnSlices::new(&tau, &b, None, 4, 1, 0, lin).err(),
+        Some(Error::BadLength)
+    );
+    assert_eq!(
+        ColumnSlices::new(&tau, &b, None, 0, 1, 0, lin).err(),
+        Some(Error::BadLength)
+    );
+    assert_eq!(
+        ColumnSlices::new(&tau, &b[1..], None, 2, 1, 0, lin).err(),
+        Some(Error::BadLength)
+    );
+    assert_eq!(
+        ColumnSlices::new(&tau, &b, Some(&[2]), 2, 1, 0, lin).err(),
+        Some(Error::BadLength)
+    );
+    let mut bad = tau;
+    bad[4] = f64::NAN;
+    assert_eq!(
+        ColumnSlices::new(&bad, &b, None, 2, 1, 0, lin).err(),
+        Some(Error::NonFinite)
+    );
+    bad[4] = -1.0;
+    assert!(ColumnSlices::new(&bad, &b, None, 2, 1, 0, lin).is_err());
+}

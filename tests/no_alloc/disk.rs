@@ -42,3 +42,23 @@ fn disk_integration_allocates_nothing() {
         disk_flux_nodes(&PAPER_GRID, 16, &nodes, &inodes, 3, &phase, &mut out)
     );
 }
+
+#[test]
+fn column_disk_integration_allocates_nothing() {
+    use respect::{
+        disk_flux_columns, disk_flux_columns_scratch_len, ColumnSlices, DiskMode, RtScheme,
+    };
+    let tau: Vec<f64> = (0..16)
+        .flat_map(|_| (0..10).flat_map(|l| [l as f64, 2.0 * l as f64]))
+        .collect();
+    let b = vec![1.0; tau.len()];
+    let phase = [0.1, 0.6];
+    for mode in [DiskMode::Exact, DiskMode::Nodes(8)] {
+        let mut scratch = vec![0.0; disk_flux_columns_scratch_len(&PAPER_GRID, 16, 2, 2, mode)];
+        let mut out = vec![0.0; 4];
+        assert_no_alloc!("disk_flux_columns", {
+            let s = ColumnSlices::new(&tau, &b, None, 16, 2, 0, RtScheme::Linear).unwrap();
+            disk_flux_columns(&PAPER_GRID, &s, mode, &phase, &mut scratch, &mut out)
+        });
+    }
+}
