@@ -108,9 +108,17 @@ fn a_fourier_map_gives_its_phase_curve() {
         f0 + (c1 * lon.cos() - d1 * lon.sin()) / t1
             + (c2 * (2.0 * lon).cos() - d2 * (2.0 * lon).sin()) / t2
     };
+    // the Fourier module's phase curve of the same coefficients
     let curve = |p: f64| {
-        let xi = 2.0 * PI * (p - 0.5);
-        f0 + c1 * xi.cos() + d1 * xi.sin() + c2 * (2.0 * xi).cos() + d2 * (2.0 * xi).sin()
+        let mut out = [0.0];
+        respect::phase_curve(
+            &[f0, c1, d1, c2, d2],
+            2,
+            &[respect::phase_angle(p)],
+            &mut out,
+        )
+        .unwrap();
+        out[0]
     };
     let phase: Vec<f64> = (0..16).map(|i| i as f64 / 16.0).collect();
     let mut prev = f64::INFINITY;
