@@ -36,8 +36,12 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
-    g.bench_function("array/2", |b| b.iter(|| respect::expn_array(2, black_box(&xs), &mut out)));
-    g.bench_function("fill", |b| b.iter(|| black_box(&mut out).fill(black_box(1.0))));
+    g.bench_function("array/2", |b| {
+        b.iter(|| respect::expn_array(2, black_box(&xs), &mut out))
+    });
+    g.bench_function("fill", |b| {
+        b.iter(|| black_box(&mut out).fill(black_box(1.0)))
+    });
     g.finish();
 }
 

@@ -29,7 +29,9 @@ fn bench(c: &mut Criterion) {
     g.bench_function("planck_wn_dt_2d", |b| {
         b.iter(|| respect::planck_wn_dt_2d(black_box(&wn), black_box(&temp), &mut out))
     });
-    g.bench_function("fill", |b| b.iter(|| black_box(&mut out).fill(black_box(1.0))));
+    g.bench_function("fill", |b| {
+        b.iter(|| black_box(&mut out).fill(black_box(1.0)))
+    });
     g.finish();
 }
 

@@ -8,9 +8,10 @@
 //! (c₁ = 2hc², c₂ = hc/k as correctly rounded hi + lo pairs, computed with
 //! mpmath in scripts/gen_reference.py and checked by a test), so the
 //! argument error is not amplified by x in the Wien limit.
-//! - x < 700: B = c₁ν̃³ / expm1(x), with expm1(x_hi + x_lo) =
-//!   expm1(x_hi) + (1 + expm1(x_hi)) x_lo (accurate in the Rayleigh–Jeans
-//!   limit, where expm1(x) ≈ x);
+//! - x < 700: B = c₁ν̃³ / expm1(x), with a branch-free expm1 of the dd
+//!   argument (`expm1_dd`: reduction by ln 2 in dd, Taylor polynomial,
+//!   compensated reconstruction; accurate in the Rayleigh–Jeans limit,
+//!   where expm1(x) ≈ x, and vectorisable in the 2-D loop);
 //! - x ≥ 700: B = c₁ν̃³ e^(−x) with e^(−x) = 2^(−j) e^(−r), r = x − j ln 2 in
 //!   dd, the power of two applied last, so values down to the subnormal range
 //!   are returned (no inf/NaN for x up to 1e6 and beyond; 0 only where the
@@ -25,7 +26,7 @@
 //! the same for the per-wavelength form; dB/dT at most 4 ulp; the integral
 //! ∫B dν̃ = σT⁴/π to 1e-10.
 
-use crate::special::dd::{two_prod, Dd, LN2_HI, LN2_LO};
+use crate::special::dd::{two_prod, two_sum, Dd, LN2_HI, LN2_LO};
 
 /// Planck constant, erg s (CODATA 2018, exact).
 pub const PLANCK_H: f64 = 6.626_070_15e-27;
@@ -41,12 +42,21 @@ pub const PLANCK_C1: f64 = C1.hi;
 pub const PLANCK_C2: f64 = C2.hi;
 
 // hi + lo pairs from scripts/gen_reference.py (tests/data/planck_constants.txt).
-const C1: Dd = Dd::new(f64::from_bits(0x3ee8_fa5c_ff25_678e), 3.768_008_884_422_376e-22);
-const C2: Dd = Dd::new(f64::from_bits(0x3ff7_053a_e731_ed22), 8.967_968_474_929_929e-18);
+const C1: Dd = Dd::new(
+    f64::from_bits(0x3ee8_fa5c_ff25_678e),
+    3.768_008_884_422_376e-22,
+);
+const C2: Dd = Dd::new(
+    f64::from_bits(0x3ff7_053a_e731_ed22),
+    8.967_968_474_929_929e-18,
+);
 /// 2 h c² · 10¹⁶: B_λ per micron with λ in micron.
 const C1_UM: Dd = Dd::new(f64::from_bits(0x423b_bb2b_5917_b806), -1.447_854_55e-7);
 /// h c / k in micron K.
-const C2_UM: Dd = Dd::new(f64::from_bits(0x40cc_19e2_6738_71f8), 9.678_511_210_690_03e-14);
+const C2_UM: Dd = Dd::new(
+    f64::from_bits(0x40cc_19e2_6738_71f8),
+    9.678_511_210_690_03e-14,
+);
 
 /// Above this x = c₂ν̃/T the result is 0 for any finite numerator (< 2^1024).
 const X_ZERO: f64 = 2000.0;
@@ -82,17 +92,61 @@ fn exp_neg_split(x_hi: f64, x_lo: f64) -> (f64, i32) {
     (libm::exp(-r), j as i32)
 }
 
+/// 1/(k + 2)!, k = 0..=11: the Taylor coefficients of (e^r − 1 − r)/r².
+const INV_FACT2: [f64; 12] = {
+    let mut c = [0.0; 12];
+    let mut f = 2.0;
+    let mut k = 0;
+    while k < 12 {
+        c[k] = 1.0 / f;
+        f *= (k + 3) as f64;
+        k += 1;
+    }
+    c
+};
+
+/// expm1(x_hi + x_lo) for |x_hi| < 700, branch-free (the 2-D loop
+/// vectorises): x = j ln 2 + r, |r| ≤ ln2/2, r = r_hi + r_lo in dd,
+/// e^r − 1 = r + r² P(r) (Taylor to r¹³, truncation < 2^-56 relative), then
+/// expm1(x) = (2^j − 1) + 2^j r + 2^j (r_lo(1 + r) + r² P(r)), the first two
+/// terms summed exactly. About 1 ulp.
+#[inline(always)]
+fn expm1_dd(x_hi: f64, x_lo: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0; // 1.5 · 2^52
+    let t = x_hi * core::f64::consts::LOG2_E + SHIFT;
+    let j = t - SHIFT; // round(x / ln 2), |j| ≤ 1010
+    let r_hi = x_hi - j * LN2_HI; // exact
+                                  // r = r_hi − j·LN2_LO + x_lo as a normalised dd (r, r_lo), |r_lo| ≲ 2^-53 |r|
+                                  // (x_lo can reach ulp(x)/2 ~ 6e-14, so it is folded into r too)
+    let (r, r_lo) = two_sum(r_hi, x_lo - j * LN2_LO);
+    // P(r) = Σ r^k / (k + 2)!, k = 0..=11
+    let mut p = 0.0;
+    let mut k = INV_FACT2.len();
+    while k > 0 {
+        k -= 1;
+        p = p * r + INV_FACT2[k];
+    }
+    let tail = r_lo * (1.0 + r) + r * r * p;
+    // 2^j from the low bits of t
+    let s = f64::from_bits(t.to_bits().wrapping_sub(SHIFT.to_bits()).wrapping_add(1023) << 52);
+    let (hi, lo) = two_sum(s - 1.0, s * r);
+    hi + (lo + s * tail)
+}
+
 /// num / expm1(x) for x = x_hi + x_lo ≥ 0 and a finite num ≥ 0 (the Planck
 /// quotient); returns also expm1(x) (+∞ on the Wien path).
 #[inline(always)]
 fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
     if x_hi < 700.0 {
-        let e = libm::expm1(x_hi);
-        num / (e + (1.0 + e) * x_lo)
+        num / expm1_dd(x_hi, x_lo)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
         // keep m·num normal before the final power of two
-        let (num, j) = if num > 1e300 { (num * 5.421_010_862_427_522e-20, j - 64) } else { (num, j) };
+        let (num, j) = if num > 1e300 {
+            (num * 5.421_010_862_427_522e-20, j - 64)
+        } else {
+            (num, j)
+        };
         libm::scalbn(num * m, -j)
     } else {
         0.0
@@ -179,15 +233,17 @@ pub fn planck_wn_dt(wn: f64, temp: f64) -> f64 {
 fn dt_quot(num: f64, x_hi: f64, x_lo: f64, temp: f64) -> f64 {
     let xt = x_hi / temp;
     if x_hi < 700.0 {
-        let e = libm::expm1(x_hi);
-        let e = e + (1.0 + e) * x_lo;
+        let e = expm1_dd(x_hi, x_lo);
         // −expm1(−x) = 1 − e^(−x), accurate for small x
-        let f = -libm::expm1(-x_hi);
-        let f = f + (1.0 - f) * x_lo;
+        let f = -expm1_dd(-x_hi, -x_lo);
         (num / e) * (xt / f)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
-        let (num, j) = if num > 1e300 { (num * 5.421_010_862_427_522e-20, j - 64) } else { (num, j) };
+        let (num, j) = if num > 1e300 {
+            (num * 5.421_010_862_427_522e-20, j - 64)
+        } else {
+            (num, j)
+        };
         libm::scalbn((num * m) * xt, -j)
     } else {
         0.0
@@ -246,7 +302,10 @@ fn check_grid(wn: &[f64], temp: &[f64], out_len: usize) -> crate::Result<()> {
     if wn.is_empty() || temp.is_empty() {
         return Err(Error::BadLength);
     }
-    ensure_len(out_len, wn.len().checked_mul(temp.len()).ok_or(Error::BadLength)?)?;
+    ensure_len(
+        out_len,
+        wn.len().checked_mul(temp.len()).ok_or(Error::BadLength)?,
+    )?;
     ensure_finite(wn)?;
     ensure_finite(temp)?;
     if wn.iter().any(|&w| w < 0.0) || temp.iter().any(|&t| t <= 0.0) {
@@ -285,8 +344,10 @@ pub fn planck_wn_2d(wn: &[f64], temp: &[f64], out: &mut [f64]) -> crate::Result<
     for (n, &w) in first.iter_mut().zip(wn) {
         *n = numerator_wn(w);
     }
+    let wn_min = wn.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+    let wn_max = wn.iter().fold(0.0f64, |a, &b| a.max(b));
     for (row, &t) in rest.chunks_exact_mut(nw).zip(temp.iter().skip(1)) {
-        planck_row(wn, first, t, row);
+        planck_row(wn, first, t, row, wn_min, wn_max);
     }
     if let Some(&t0) = temp.first() {
         // in place: each element reads its own numerator before writing
@@ -306,10 +367,19 @@ fn planck_one(num: f64, w: f64, c: Dd) -> f64 {
     planck_quot(num, x_hi, x_lo)
 }
 
-fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64]) {
+/// One layer; `wn_min`/`wn_max` bound the grid, so that when every x is in
+/// (0, 700) the loop is branch-free (same arithmetic as the scalar path).
+fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64], wn_min: f64, wn_max: f64) {
     let c = dd_over(C2, t);
-    for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
-        *o = planck_one(n, w, c);
+    if wn_min > 0.0 && c.hi * wn_max < 700.0 {
+        for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+            let (x_hi, x_lo) = dd_times(c, w);
+            *o = n / expm1_dd(x_hi, x_lo);
+        }
+    } else {
+        for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+            *o = planck_one(n, w, c);
+        }
     }
 }
 

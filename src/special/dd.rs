@@ -6,7 +6,7 @@
 
 /// s + e = a + b exactly (Knuth).
 #[inline(always)]
-pub(crate) fn two_sum(a: f64, b: f64) -> (f64, f64) {
+pub(crate) const fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     let bb = s - a;
     (s, (a - (s - bb)) + (b - bb))
@@ -14,14 +14,14 @@ pub(crate) fn two_sum(a: f64, b: f64) -> (f64, f64) {
 
 /// s + e = a + b exactly, for |a| ≥ |b| (or a = 0).
 #[inline(always)]
-pub(crate) fn fast_two_sum(a: f64, b: f64) -> (f64, f64) {
+pub(crate) const fn fast_two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     (s, b - (s - a))
 }
 
 /// Veltkamp split: a = h + l with h holding the top 26 bits.
 #[inline(always)]
-pub(crate) fn split(a: f64) -> (f64, f64) {
+pub(crate) const fn split(a: f64) -> (f64, f64) {
     let c = 134_217_729.0 * a;
     let h = c - (c - a);
     (h, a - h)
@@ -29,7 +29,7 @@ pub(crate) fn split(a: f64) -> (f64, f64) {
 
 /// p + e = a · b exactly (Dekker).
 #[inline(always)]
-pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
+pub(crate) const fn two_prod(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
     let (ah, al) = split(a);
     let (bh, bl) = split(b);
@@ -52,20 +52,23 @@ impl Dd {
     }
 
     #[inline(always)]
-    pub fn from(a: f64) -> Dd {
+    pub const fn from(a: f64) -> Dd {
         Dd { hi: a, lo: 0.0 }
     }
 
     /// The dd reciprocal of an exactly representable integer-valued `a`.
     #[inline(always)]
-    pub fn recip(a: f64) -> Dd {
+    pub const fn recip(a: f64) -> Dd {
         let hi = 1.0 / a;
         let (p, e) = two_prod(hi, a);
-        Dd { hi, lo: ((1.0 - p) - e) / a }
+        Dd {
+            hi,
+            lo: ((1.0 - p) - e) / a,
+        }
     }
 
     #[inline(always)]
-    pub fn add(self, b: Dd) -> Dd {
+    pub const fn add(self, b: Dd) -> Dd {
         let (s, e) = two_sum(self.hi, b.hi);
         let (s, e) = fast_two_sum(s, e + self.lo + b.lo);
         Dd { hi: s, lo: e }
@@ -79,8 +82,11 @@ impl Dd {
     }
 
     #[inline(always)]
-    pub fn neg(self) -> Dd {
-        Dd { hi: -self.hi, lo: -self.lo }
+    pub const fn neg(self) -> Dd {
+        Dd {
+            hi: -self.hi,
+            lo: -self.lo,
+        }
     }
 
     #[inline(always)]
@@ -114,8 +120,19 @@ impl Dd {
 
 /// ln 2 in three parts: `LN2_HI` has 32 significant bits, so `k · LN2_HI`
 /// is exact for |k| < 2^21.
-pub(crate) const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1; // 0x3fe62e42fee00000
-pub(crate) const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10; // 0x3dea39ef35793c76
+pub(crate) const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000); // 6.93147180369123816490e-1
+pub(crate) const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76); // 1.90821492927058770002e-10
+
+/// 1/(2j + 3), j = 0..10: the coefficients of R(z) in `ln_dd`.
+const RECIP_ODD: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut j = 0;
+    while j < 10 {
+        c[j] = 1.0 / (2 * j + 3) as f64;
+        j += 1;
+    }
+    c
+};
 
 /// Natural logarithm of a positive finite `x` as a double-double, relative
 /// error about 2^-70. Method: x = 2^e m with m ∈ [√½, √2), f = m − 1 exact,
@@ -141,14 +158,12 @@ pub(crate) fn ln_dd(x: f64) -> Dd {
     let s_lo = ((f - p) - pe - s_hi * u_lo) / u_hi;
     let s2 = s_hi * s_hi;
     // R(z) = Σ z^j / (2j + 3), z = s² ≤ 0.0295; 10 terms reach 2^-60 of R.
-    let r = 1.0 / 3.0
-        + s2 * (1.0 / 5.0
-            + s2 * (1.0 / 7.0
-                + s2 * (1.0 / 9.0
-                    + s2 * (1.0 / 11.0
-                        + s2 * (1.0 / 13.0
-                            + s2 * (1.0 / 15.0
-                                + s2 * (1.0 / 17.0 + s2 * (1.0 / 19.0 + s2 * (1.0 / 21.0)))))))));
+    let mut r = 0.0;
+    let mut j = 10;
+    while j > 0 {
+        j -= 1;
+        r = r * s2 + RECIP_ODD[j];
+    }
     let tail = 2.0 * s_hi * s2 * r;
     let ef = f64::from(e);
     // e·LN2_HI exact; the rest summed in dd.

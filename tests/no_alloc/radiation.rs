@@ -10,7 +10,13 @@ fn planck_allocates_nothing() {
     assert_no_alloc!("planck_wn_dt", respect::planck_wn_dt(2000.0, 1000.0));
     assert_no_alloc!("planck_wl", respect::planck_wl(2.0, 1000.0));
     assert_no_alloc!("planck_wn_2d", respect::planck_wn_2d(&wn, &temp, &mut out));
-    assert_no_alloc!("planck_wn_dt_2d", respect::planck_wn_dt_2d(&wn, &temp, &mut out));
+    assert_no_alloc!(
+        "planck_wn_dt_2d",
+        respect::planck_wn_dt_2d(&wn, &temp, &mut out)
+    );
     assert_no_alloc!("planck_wl_2d", respect::planck_wl_2d(&wn, &temp, &mut out));
-    assert_no_alloc!("planck_wn_2d error", respect::planck_wn_2d(&wn, &temp, &mut out[..3]));
+    assert_no_alloc!(
+        "planck_wn_2d error",
+        respect::planck_wn_2d(&wn, &temp, &mut out[..3])
+    );
 }

@@ -10,5 +10,8 @@ fn expn_allocates_nothing() {
         }
         assert_no_alloc!("expn_array", respect::expn_array(n, &xs, &mut out));
     }
-    assert_no_alloc!("expn_array error", respect::expn_array(1, &xs, &mut out[..3]));
+    assert_no_alloc!(
+        "expn_array error",
+        respect::expn_array(1, &xs, &mut out[..3])
+    );
 }

@@ -3,7 +3,9 @@
 //! the bad inputs. `cargo test --test radiation -- --nocapture` prints the
 //! max/median ulp.
 
-use respect::{planck_wl, planck_wl_2d, planck_wn, planck_wn_2d, planck_wn_dt, planck_wn_dt_2d, Error};
+use respect::{
+    planck_wl, planck_wl_2d, planck_wn, planck_wn_2d, planck_wn_dt, planck_wn_dt_2d, Error,
+};
 
 fn hex(s: &str) -> f64 {
     f64::from_bits(u64::from_str_radix(s, 16).unwrap())
@@ -41,18 +43,32 @@ fn median(v: &mut [f64]) -> f64 {
 }
 
 /// Checks `f` against (hi, lo) pairs; returns (max, median) ulp over normal values.
-fn check(name: &str, pts: &[(f64, f64, f64, f64)], f: impl Fn(f64, f64) -> f64, tol: f64) -> (f64, f64) {
+fn check(
+    name: &str,
+    pts: &[(f64, f64, f64, f64)],
+    f: impl Fn(f64, f64) -> f64,
+    tol: f64,
+) -> (f64, f64) {
     let mut errs = Vec::new();
     let (mut nsub, mut nzero) = (0, 0);
     for &(t, w, hi, lo) in pts {
         let got = f(w, t);
-        assert!(!got.is_nan() && got.is_finite(), "{name}({w:e}, {t:e}) = {got}");
+        assert!(
+            !got.is_nan() && got.is_finite(),
+            "{name}({w:e}, {t:e}) = {got}"
+        );
         let e = ulp_err(got, hi, lo);
         if hi.is_normal() {
-            assert!(e <= tol, "{name}({w:e}, {t:e}) = {got:e}, want {hi:e}: {e} ulp");
+            assert!(
+                e <= tol,
+                "{name}({w:e}, {t:e}) = {got:e}, want {hi:e}: {e} ulp"
+            );
             errs.push(e);
         } else {
-            assert!(e <= 2.0, "{name}({w:e}, {t:e}) = {got:e}, want {hi:e}: {e} x 2^-1074");
+            assert!(
+                e <= 2.0,
+                "{name}({w:e}, {t:e}) = {got:e}, want {hi:e}: {e} x 2^-1074"
+            );
             if hi == 0.0 {
                 nzero += 1;
             } else {
@@ -67,7 +83,10 @@ fn check(name: &str, pts: &[(f64, f64, f64, f64)], f: impl Fn(f64, f64) -> f64, 
     (max, med)
 }
 
-fn wn_table() -> (Vec<(f64, f64, f64, f64)>, Vec<(f64, f64, f64, f64)>) {
+/// (T, x, reference hi, reference lo)
+type Points = Vec<(f64, f64, f64, f64)>;
+
+fn wn_table() -> (Points, Points) {
     let mut b = Vec::new();
     let mut d = Vec::new();
     for r in rows(include_str!("../data/planck.txt")) {
@@ -104,7 +123,10 @@ fn planck_wn_dt_within_4_ulp_of_mpmath() {
     planck_wn_dt_2d(&wn, &temp, &mut out).unwrap();
     for (l, &t) in temp.iter().enumerate() {
         for (i, &w) in wn.iter().enumerate() {
-            assert_eq!(out[l * wn.len() + i].to_bits(), planck_wn_dt(w, t).to_bits());
+            assert_eq!(
+                out[l * wn.len() + i].to_bits(),
+                planck_wn_dt(w, t).to_bits()
+            );
         }
     }
 }
@@ -120,7 +142,10 @@ fn planck_wl_within_4_ulp_of_mpmath() {
     let temp = [10.0, 2000.0];
     let mut out = vec![0.0; wl.len() * temp.len()];
     planck_wl_2d(&wl, &temp, &mut out).unwrap();
-    assert_eq!(out[wl.len() + 7].to_bits(), planck_wl(wl[7], 2000.0).to_bits());
+    assert_eq!(
+        out[wl.len() + 7].to_bits(),
+        planck_wl(wl[7], 2000.0).to_bits()
+    );
 }
 
 #[test]
@@ -142,7 +167,11 @@ fn radiation_constants_are_correctly_rounded() {
     }
     assert_eq!(seen, 2);
     // and they follow from the exact CODATA values
-    let (h, c, k) = (respect::PLANCK_H, respect::SPEED_OF_LIGHT, respect::BOLTZMANN_K);
+    let (h, c, k) = (
+        respect::PLANCK_H,
+        respect::SPEED_OF_LIGHT,
+        respect::BOLTZMANN_K,
+    );
     assert!((respect::PLANCK_C1 / (2.0 * h * c * c) - 1.0).abs() < 4e-16);
     assert!((respect::PLANCK_C2 / (h * c / k) - 1.0).abs() < 4e-16);
 }
@@ -150,7 +179,11 @@ fn radiation_constants_are_correctly_rounded() {
 #[test]
 fn integral_over_wavenumber_is_sigma_t4_over_pi() {
     // σ from the same exact constants: σ T⁴/π = 2 π⁴ k⁴ T⁴ / (15 h³ c²).
-    let (h, c, k) = (respect::PLANCK_H, respect::SPEED_OF_LIGHT, respect::BOLTZMANN_K);
+    let (h, c, k) = (
+        respect::PLANCK_H,
+        respect::SPEED_OF_LIGHT,
+        respect::BOLTZMANN_K,
+    );
     let pi = core::f64::consts::PI;
     for t in [1.0, 50.0, 300.0, 1234.5, 1e4, 1e5] {
         let want = 2.0 * pi.powi(4) * (k * t).powi(4) / (15.0 * h.powi(3) * c * c);
@@ -208,11 +241,23 @@ fn planck_limits() {
     assert_eq!(planck_wn(f64::INFINITY, 300.0), 0.0);
     assert_eq!(planck_wn(1.0, f64::INFINITY), f64::INFINITY);
     assert!(planck_wn(1e200, 1e300).is_finite() || planck_wn(1e200, 1e300) == f64::INFINITY);
-    for (w, t) in [(1.0, 0.0), (1.0, -1.0), (-1.0, 1.0), (f64::NAN, 1.0), (1.0, f64::NAN)] {
+    for (w, t) in [
+        (1.0, 0.0),
+        (1.0, -1.0),
+        (-1.0, 1.0),
+        (f64::NAN, 1.0),
+        (1.0, f64::NAN),
+    ] {
         assert!(planck_wn(w, t).is_nan());
         assert!(planck_wn_dt(w, t).is_nan());
     }
-    for (w, t) in [(1.0, 0.0), (0.0, 1.0), (-1.0, 1.0), (f64::NAN, 1.0), (1.0, f64::NAN)] {
+    for (w, t) in [
+        (1.0, 0.0),
+        (0.0, 1.0),
+        (-1.0, 1.0),
+        (f64::NAN, 1.0),
+        (1.0, f64::NAN),
+    ] {
         assert!(planck_wl(w, t).is_nan());
     }
 }
@@ -236,10 +281,16 @@ fn planck_arrays_reject_bad_input_untouched() {
             assert_eq!(f(&wn, &[500.0, bad, 1.0], &mut out), Err(err));
         }
         assert_eq!(f(&[1000.0, -1.0], &temp, &mut out), Err(Error::Domain));
-        assert_eq!(f(&[1000.0, f64::NAN], &temp, &mut out), Err(Error::NonFinite));
+        assert_eq!(
+            f(&[1000.0, f64::NAN], &temp, &mut out),
+            Err(Error::NonFinite)
+        );
         assert_eq!(out, [7.0; 6]);
     }
     let mut out = [7.0; 6];
-    assert_eq!(planck_wl_2d(&[1.0, 0.0], &temp, &mut out), Err(Error::Domain));
+    assert_eq!(
+        planck_wl_2d(&[1.0, 0.0], &temp, &mut out),
+        Err(Error::Domain)
+    );
     assert_eq!(out, [7.0; 6]);
 }

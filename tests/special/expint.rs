@@ -83,10 +83,20 @@ fn expn_n123_within_4_ulp_of_mpmath() {
                 let got = expn(n, r.x);
                 let e = ulp_err(got, r.hi, r.lo);
                 if r.hi.is_normal() {
-                    assert!(e <= 4.0, "E_{n}({:e}) = {got:e}, want {:e}: {e} ulp", r.x, r.hi);
+                    assert!(
+                        e <= 4.0,
+                        "E_{n}({:e}) = {got:e}, want {:e}: {e} ulp",
+                        r.x,
+                        r.hi
+                    );
                 } else {
                     // subnormal result: absolute error in units of 2^-1074
-                    assert!(e <= 2.0, "E_{n}({:e}) = {got:e}, want {:e}: {e} x 2^-1074", r.x, r.hi);
+                    assert!(
+                        e <= 2.0,
+                        "E_{n}({:e}) = {got:e}, want {:e}: {e} x 2^-1074",
+                        r.x,
+                        r.hi
+                    );
                 }
                 if e > worst.0 {
                     worst = (e, r.x);
@@ -100,7 +110,10 @@ fn expn_n123_within_4_ulp_of_mpmath() {
             }
             let n_pts = errs.len();
             let max = errs.iter().cloned().fold(0.0, f64::max);
-            println!("     {name:<18} {n_pts:>6}   {max:>7.3}  {:>9.3}", median(&mut errs));
+            println!(
+                "     {name:<18} {n_pts:>6}   {max:>7.3}  {:>9.3}",
+                median(&mut errs)
+            );
         }
         let m = median(&mut all_random);
         println!(
@@ -127,7 +140,12 @@ fn expn_spot_checks_other_orders() {
                 continue;
             }
             let e = ulp_err(got, r.hi, r.lo);
-            assert!(e <= 4.0, "E_{n}({:e}) = {got:e}, want {:e}: {e} ulp", r.x, r.hi);
+            assert!(
+                e <= 4.0,
+                "E_{n}({:e}) = {got:e}, want {:e}: {e} ulp",
+                r.x,
+                r.hi
+            );
             max = max.max(e);
         }
         println!("E_{n}: spot checks max {max:.3} ulp");
@@ -190,6 +208,9 @@ fn expn_array_matches_scalar_and_checks_length() {
         assert!(o.to_bits() == expn(2, x).to_bits() || (o.is_nan() && expn(2, x).is_nan()));
     }
     let mut short = [7.0; 3];
-    assert_eq!(expn_array(2, &xs, &mut short), Err(respect::Error::BadLength));
+    assert_eq!(
+        expn_array(2, &xs, &mut short),
+        Err(respect::Error::BadLength)
+    );
     assert_eq!(short, [7.0; 3]);
 }
