@@ -36,7 +36,7 @@ pub const SPEED_OF_LIGHT: f64 = 2.997_924_58e10;
 pub const BOLTZMANN_K: f64 = 1.380_649e-16;
 
 /// First radiation constant for radiance, c₁ = 2 h c² = 1.191 042 972 397 188 4e-5 erg cm² s⁻¹,
-/// correctly rounded (hi part of [`C1`]).
+/// correctly rounded (checked against mpmath by a test).
 pub const PLANCK_C1: f64 = C1.hi;
 /// Second radiation constant c₂ = h c / k = 1.438 776 877 503 933 8 cm K, correctly rounded.
 pub const PLANCK_C2: f64 = C2.hi;
