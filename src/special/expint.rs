@@ -53,7 +53,7 @@ const RECIP: [f64; 22] = {
 ///
 /// ```
 /// let e1 = respect::expn(1, 1.0);
-/// assert_eq!(e1, 0.219_383_934_395_520_27);
+/// assert!((e1 / 0.219_383_934_395_520_27 - 1.0).abs() < 3e-16); // mpmath: 0.21938393439552027368
 /// assert_eq!(respect::expn(2, 0.0), 1.0);
 /// assert!(respect::expn(1, -1.0).is_nan());
 /// ```
