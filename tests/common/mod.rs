@@ -21,7 +21,10 @@ pub fn wasp43b_dir() -> Option<PathBuf> {
     if dir.is_dir() {
         Some(dir)
     } else {
-        eprintln!("NOTICE: {} is absent; WASP-43b data test skipped", dir.display());
+        eprintln!(
+            "NOTICE: {} is absent; WASP-43b data test skipped",
+            dir.display()
+        );
         None
     }
 }
@@ -30,14 +33,18 @@ pub fn wasp43b_dir() -> Option<PathBuf> {
 /// line is the header. Returns (header, rows of fields).
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
     let header = lines
         .next()
         .expect("CSV header")
         .split(',')
         .map(|s| s.trim().to_string())
         .collect();
-    let rows = lines.map(|l| l.split(',').map(|s| s.trim().to_string()).collect()).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|s| s.trim().to_string()).collect())
+        .collect();
     (header, rows)
 }
 
