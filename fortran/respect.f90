@@ -78,7 +78,11 @@ module respect
   public :: respect_montecarlo_map_stevenson2017
   public :: respect_montecarlo_map_stevenson2014
   public :: respect_planck_wn
+  public :: respect_planck_wn_dt
+  public :: respect_planck_wl
   public :: respect_planck_wn_2d
+  public :: respect_planck_wn_dt_2d
+  public :: respect_planck_wl_2d
   public :: respect_expn
   public :: respect_expn_array
 
@@ -832,8 +836,9 @@ module respect
       integer(c_int) :: res
     end function respect_montecarlo_map_stevenson2014
 
-    ! Planck intensity per unit wavenumber (erg s⁻¹ cm⁻² sr⁻¹ cm) at `wn` (cm⁻¹)
-    ! and `temp` (K). NaN for temp ≤ 0, wn < 0 or NaN input.
+    ! Planck intensity per unit wavenumber, B = 2hc² wn³ / (exp(hc wn / kT) − 1),
+    ! in erg s⁻¹ cm⁻² sr⁻¹ cm, at `wn` (cm⁻¹) and `temp` (K); CODATA 2018.
+    ! NaN for temp ≤ 0, wn < 0 or NaN input; 0 for wn = 0.
     function respect_planck_wn(wn, temp) bind(C, name="respect_planck_wn") result(res)
       import :: c_double
       real(c_double), value :: wn
@@ -841,7 +846,29 @@ module respect
       real(c_double) :: res
     end function respect_planck_wn
 
-    ! Fills `out[l][w] = B(wn[w], temp[l])`, row-major `[nlayers][nwave]`.
+    ! Temperature derivative dB/dT of the Planck intensity per unit wavenumber,
+    ! in erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹, at `wn` (cm⁻¹) and `temp` (K).
+    ! NaN for temp ≤ 0, wn < 0 or NaN input.
+    function respect_planck_wn_dt(wn, temp) bind(C, name="respect_planck_wn_dt") result(res)
+      import :: c_double
+      real(c_double), value :: wn
+      real(c_double), value :: temp
+      real(c_double) :: res
+    end function respect_planck_wn_dt
+
+    ! Planck intensity per unit wavelength, B_λ = 2hc² λ⁻⁵ / (exp(hc / λkT) − 1),
+    ! in erg s⁻¹ cm⁻² sr⁻¹ µm⁻¹ (per micron), at `wl_um` (micron) and `temp` (K).
+    ! NaN for temp ≤ 0, wl_um ≤ 0 or NaN input.
+    function respect_planck_wl(wl_um, temp) bind(C, name="respect_planck_wl") result(res)
+      import :: c_double
+      real(c_double), value :: wl_um
+      real(c_double), value :: temp
+      real(c_double) :: res
+    end function respect_planck_wl
+
+    ! Fills `out[l][w] = B(wn[w], temp[l])` (erg s⁻¹ cm⁻² sr⁻¹ cm), row-major
+    ! `[nlayers][nwave]`. NULL → NULL_POINTER, zero length → BAD_LENGTH,
+    ! NaN/inf → NON_FINITE, wn < 0 or temp ≤ 0 → DOMAIN; `out` untouched on error.
     !
     ! # Safety
     ! `wn` must point to `nwave` doubles, `temp` to `nlayers`, `out` to
@@ -857,7 +884,43 @@ module respect
       integer(c_int) :: res
     end function respect_planck_wn_2d
 
-    ! Exponential integral E_n(x) (see `respect::expn`). NaN for n < 0, x < 0 or NaN x.
+    ! Fills `out[l][w] = dB/dT(wn[w], temp[l])` (erg s⁻¹ cm⁻² sr⁻¹ cm K⁻¹),
+    ! row-major `[nlayers][nwave]`; statuses as `respect_planck_wn_2d`.
+    !
+    ! # Safety
+    ! As `respect_planck_wn_2d`.
+    function respect_planck_wn_dt_2d(wn, nwave, temp, nlayers, out) bind(C, &
+        name="respect_planck_wn_dt_2d") result(res)
+      import :: c_double, c_int, c_size_t
+      real(c_double), intent(in) :: wn(*)
+      integer(c_size_t), value :: nwave
+      real(c_double), intent(in) :: temp(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_planck_wn_dt_2d
+
+    ! Fills `out[l][w] = B_λ(wl_um[w], temp[l])` (erg s⁻¹ cm⁻² sr⁻¹ µm⁻¹,
+    ! wavelength in micron), row-major `[nlayers][nwave]`; statuses as
+    ! `respect_planck_wn_2d`, with wl ≤ 0 → DOMAIN.
+    !
+    ! # Safety
+    ! `wl_um` must point to `nwave` doubles, `temp` to `nlayers`, `out` to
+    ! `nlayers * nwave` (NULL is reported).
+    function respect_planck_wl_2d(wl_um, nwave, temp, nlayers, out) bind(C, &
+        name="respect_planck_wl_2d") result(res)
+      import :: c_double, c_int, c_size_t
+      real(c_double), intent(in) :: wl_um(*)
+      integer(c_size_t), value :: nwave
+      real(c_double), intent(in) :: temp(*)
+      integer(c_size_t), value :: nlayers
+      real(c_double), intent(inout) :: out(*)
+      integer(c_int) :: res
+    end function respect_planck_wl_2d
+
+    ! Exponential integral E_n(x) = ∫₁^∞ e^(−xt) t^(−n) dt (see `respect::expn`):
+    ! at most 4 ulp for n = 1, 2, 3. E_0 = e^(−x)/x; E_n(0) = 1/(n−1) for n ≥ 2,
+    ! +inf for n ≤ 1; NaN for n < 0, x < 0 or NaN x.
     function respect_expn(n, x) bind(C, name="respect_expn") result(res)
       import :: c_double, c_int32_t
       integer(c_int32_t), value :: n
@@ -865,7 +928,9 @@ module respect
       real(c_double) :: res
     end function respect_expn
 
-    ! Fills `out[i] = E_n(x[i])` for `i < len`.
+    ! Fills `out[i] = E_n(x[i])` for `i < len` (invalid x give NaN elements).
+    ! NULL → NULL_POINTER, len = 0 → BAD_LENGTH, overlap → OVERLAP; `out`
+    ! untouched on error.
     !
     ! # Safety
     ! `x` and `out` must point to `len` doubles each (NULL is reported).
