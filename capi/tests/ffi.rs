@@ -406,7 +406,7 @@ fn fortran_example() {
             .args(LIBS)
             .arg("-o")
             .arg(&exe));
-        let text = run(&mut Command::new(&exe));
+        let text = run(Command::new(&exe).env_remove("LD_LIBRARY_PATH"));
         assert!(text.contains("all checks passed"), "{text}");
     }
 }

@@ -1,5 +1,4 @@
-//! A vectorisable `e^x` for the emission kernels and `e^x − 1` for the
-//! Planck function (private).
+//! A vectorisable `e^x` for the emission kernels and `expn_array` (private).
 //!
 //! Source: Cody & Waite argument reduction x = n ln2 + r, |r| ≤ ln2/2, with
 //! ln2 split in two parts; e^r by a degree-11 near-minimax polynomial
@@ -10,15 +9,6 @@
 //! compiler vectorises the loops that call it with baseline SSE2.
 //! Domain: x ≤ 0 (the kernels only need e^(−τ/μ)).
 //! Tested in tests/emission (unit test against `f64::exp`: ≤ 2 ulp over [−708, 0]).
-//!
-//! [`expm1_pos`]: e^x − 1 for 0 ≤ x < 709 with the same reduction,
-//! e^x − 1 = 2^n expm1(r) + (2^n − 1), expm1(r) = r + r² (A2 + A3 r + … + A11 r⁹)
-//! (the same interpolant: r q(r) with q of (e^r − 1)/r, 8.5e-18 relative, so
-//! accurate for small r too); the scaling by 2^n is exact, so one rounding in
-//! the final sum. Same style
-//! (no calls, no tables, no branches). Tested below against `f64::exp_m1`
-//! (≤ 2 ulp over [1e-300, 700]) and, through the Planck function, against
-//! the mpmath tables of tests/radiation.
 
 const LOG2E: f64 = core::f64::consts::LOG2_E;
 /// ln 2 rounded to 32 significant bits (n · LN2_HI is exact for |n| < 2^21).
@@ -74,53 +64,9 @@ pub(crate) fn exp_neg(x: f64) -> f64 {
     p * f64::from_bits(k.wrapping_add(1023) << 52)
 }
 
-/// e^x − 1 for 0 ≤ x < 709 (see the module header); branch-free and
-/// vectorisable. Outside the domain the result is meaningless (callers
-/// select another path there).
-#[inline(always)]
-pub(crate) fn expm1_pos(x: f64) -> f64 {
-    let t = x * LOG2E + MAGIC;
-    let nf = t - MAGIC;
-    let r = (x - nf * LN2_HI) - nf * LN2_LO;
-    // expm1(r) = r q(r) with q the degree-10 near-minimax of (e^r − 1)/r
-    // whose coefficients are A (q(0) = 1 exactly), Estrin's form
-    let r2 = r * r;
-    let r4 = r2 * r2;
-    let r8 = r4 * r4;
-    let p23 = A[0] + r * A[1];
-    let p45 = A[2] + r * A[3];
-    let p67 = A[4] + r * A[5];
-    let p89 = A[6] + r * A[7];
-    let p1011 = A[8] + r * A[9];
-    let q = (p23 + p45 * r2) + (p67 + p89 * r2) * r4 + p1011 * r8;
-    let p = r + r2 * q;
-    // 2^n from the integer held in t's mantissa (0 ≤ n ≤ 1023)
-    let k = t.to_bits().wrapping_sub(MAGIC.to_bits());
-    let s = f64::from_bits(k.wrapping_add(1023) << 52);
-    s * p + (s - 1.0)
-}
-
 #[cfg(all(test, feature = "std"))]
 mod tests {
-    use super::{exp_neg, expm1_pos};
-
-    #[test]
-    fn expm1_close_to_std() {
-        let mut worst = 0f64;
-        let n = 400_000;
-        for i in 0..=n {
-            // log-uniform over [1e-300, 700] plus a dense linear sweep of [0, 2]
-            let u = i as f64 / n as f64;
-            for x in [1e-300 * (7e302f64).powf(u), 2.0 * u] {
-                let (got, want) = (expm1_pos(x), x.exp_m1());
-                let ulp = f64::EPSILON * want.abs().max(f64::MIN_POSITIVE);
-                worst = worst.max((got - want).abs() / ulp);
-            }
-        }
-        println!("expm1_pos: max {worst:.2} ulp (of f64::EPSILON · expm1) vs f64::exp_m1");
-        assert!(worst <= 2.0, "expm1_pos: {worst} ulp");
-        assert_eq!(expm1_pos(0.0), 0.0);
-    }
+    use super::exp_neg;
 
     #[test]
     fn close_to_std_exp() {

@@ -8,11 +8,11 @@
 //! (c₁ = 2hc², c₂ = hc/k as correctly rounded hi + lo pairs, computed with
 //! mpmath in scripts/gen_reference.py and checked by a test), so the
 //! argument error is not amplified by x in the Wien limit.
-//! - x < 700: B = c₁ν̃³ / expm1(x), with expm1(x_hi + x_lo) =
-//!   expm1(x_hi) + (1 + expm1(x_hi)) x_lo (accurate in the Rayleigh–Jeans
-//!   limit, where expm1(x) ≈ x); expm1(x_hi) by the branch-free
-//!   `emission::exp::expm1_pos`, so `planck_wn_2d` rows run in SIMD lanes
-//!   (runtime dispatch, `crate::simd`) with the scalar function's bits;
+//! - x < 700: B = c₁ν̃³ / expm1(x), with a branch-free expm1 of the dd
+//!   argument (`expm1_dd`: reduction by ln 2 in dd, Taylor polynomial,
+//!   compensated reconstruction; accurate in the Rayleigh–Jeans limit,
+//!   where expm1(x) ≈ x, and vectorisable in the 2-D loop, whose rows run
+//!   at the SIMD level chosen at run time by `crate::simd`, same bits);
 //! - x ≥ 700: B = c₁ν̃³ e^(−x) with e^(−x) = 2^(−j) e^(−r), r = x − j ln 2 in
 //!   dd, the power of two applied last, so values down to the subnormal range
 //!   are returned (no inf/NaN for x up to 1e6 and beyond; 0 only where the
@@ -27,7 +27,7 @@
 //! the same for the per-wavelength form; dB/dT at most 4 ulp; the integral
 //! ∫B dν̃ = σT⁴/π to 1e-10.
 
-use crate::special::dd::{two_prod, Dd, LN2_HI, LN2_LO};
+use crate::special::dd::{two_prod, two_sum, Dd, LN2_HI, LN2_LO};
 
 /// Planck constant, erg s (CODATA 2018, exact).
 pub const PLANCK_H: f64 = 6.626_070_15e-27;
@@ -37,7 +37,7 @@ pub const SPEED_OF_LIGHT: f64 = 2.997_924_58e10;
 pub const BOLTZMANN_K: f64 = 1.380_649e-16;
 
 /// First radiation constant for radiance, c₁ = 2 h c² = 1.191 042 972 397 188 4e-5 erg cm² s⁻¹,
-/// correctly rounded (hi part of [`C1`]).
+/// correctly rounded (checked against mpmath by a test).
 pub const PLANCK_C1: f64 = C1.hi;
 /// Second radiation constant c₂ = h c / k = 1.438 776 877 503 933 8 cm K, correctly rounded.
 pub const PLANCK_C2: f64 = C2.hi;
@@ -93,12 +93,53 @@ fn exp_neg_split(x_hi: f64, x_lo: f64) -> (f64, i32) {
     (libm::exp(-r), j as i32)
 }
 
+/// 1/(k + 2)!, k = 0..=11: the Taylor coefficients of (e^r − 1 − r)/r².
+const INV_FACT2: [f64; 12] = {
+    let mut c = [0.0; 12];
+    let mut f = 2.0;
+    let mut k = 0;
+    while k < 12 {
+        c[k] = 1.0 / f;
+        f *= (k + 3) as f64;
+        k += 1;
+    }
+    c
+};
+
+/// expm1(x_hi + x_lo) for |x_hi| < 700, branch-free (the 2-D loop
+/// vectorises): x = j ln 2 + r, |r| ≤ ln2/2, r = r_hi + r_lo in dd,
+/// e^r − 1 = r + r² P(r) (Taylor to r¹³, truncation < 2^-56 relative), then
+/// expm1(x) = (2^j − 1) + 2^j r + 2^j (r_lo(1 + r) + r² P(r)), the first two
+/// terms summed exactly. About 1 ulp.
+#[inline(always)]
+fn expm1_dd(x_hi: f64, x_lo: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0; // 1.5 · 2^52
+    let t = x_hi * core::f64::consts::LOG2_E + SHIFT;
+    let j = t - SHIFT; // round(x / ln 2), |j| ≤ 1010
+    let r_hi = x_hi - j * LN2_HI; // exact
+                                  // r = r_hi − j·LN2_LO + x_lo as a normalised dd (r, r_lo), |r_lo| ≲ 2^-53 |r|
+                                  // (x_lo can reach ulp(x)/2 ~ 6e-14, so it is folded into r too)
+    let (r, r_lo) = two_sum(r_hi, x_lo - j * LN2_LO);
+    // P(r) = Σ r^k / (k + 2)!, k = 0..=11
+    let mut p = 0.0;
+    let mut k = INV_FACT2.len();
+    while k > 0 {
+        k -= 1;
+        p = p * r + INV_FACT2[k];
+    }
+    let tail = r_lo * (1.0 + r) + r * r * p;
+    // 2^j from the low bits of t
+    let s = f64::from_bits(t.to_bits().wrapping_sub(SHIFT.to_bits()).wrapping_add(1023) << 52);
+    let (hi, lo) = two_sum(s - 1.0, s * r);
+    hi + (lo + s * tail)
+}
+
 /// num / expm1(x) for x = x_hi + x_lo ≥ 0 and a finite num ≥ 0 (the Planck
 /// quotient); returns also expm1(x) (+∞ on the Wien path).
 #[inline(always)]
 fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
     if x_hi < 700.0 {
-        quot_fast(num, x_hi, x_lo)
+        num / expm1_dd(x_hi, x_lo)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
         // keep m·num normal before the final power of two
@@ -111,16 +152,6 @@ fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
     } else {
         0.0
     }
-}
-
-/// num / (expm1(x_hi) + (1 + expm1(x_hi)) x_lo) for 0 < x_hi < 700, with the
-/// branch-free, vectorisable expm1 of `emission/exp.rs` (≤ 2 ulp against
-/// `f64::exp_m1`): the path of every physical element, shared by the scalar
-/// functions and the dispatched 2-D rows (so they stay bitwise equal).
-#[inline(always)]
-fn quot_fast(num: f64, x_hi: f64, x_lo: f64) -> f64 {
-    let e = crate::emission::exp::expm1_pos(x_hi);
-    num / (e + (1.0 + e) * x_lo)
 }
 
 /// Planck intensity per unit wavenumber, B(ν̃, T) = 2 h c² ν̃³ / (exp(h c ν̃ / k T) − 1),
@@ -203,11 +234,9 @@ pub fn planck_wn_dt(wn: f64, temp: f64) -> f64 {
 fn dt_quot(num: f64, x_hi: f64, x_lo: f64, temp: f64) -> f64 {
     let xt = x_hi / temp;
     if x_hi < 700.0 {
-        let e = libm::expm1(x_hi);
-        let e = e + (1.0 + e) * x_lo;
+        let e = expm1_dd(x_hi, x_lo);
         // −expm1(−x) = 1 − e^(−x), accurate for small x
-        let f = -libm::expm1(-x_hi);
-        let f = f + (1.0 - f) * x_lo;
+        let f = -expm1_dd(-x_hi, -x_lo);
         (num / e) * (xt / f)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
@@ -316,8 +345,10 @@ pub fn planck_wn_2d(wn: &[f64], temp: &[f64], out: &mut [f64]) -> crate::Result<
     for (n, &w) in first.iter_mut().zip(wn) {
         *n = numerator_wn(w);
     }
+    let wn_min = wn.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+    let wn_max = wn.iter().fold(0.0f64, |a, &b| a.max(b));
     for (row, &t) in rest.chunks_exact_mut(nw).zip(temp.iter().skip(1)) {
-        planck_row(wn, first, t, row);
+        planck_row(wn, first, t, row, wn_min, wn_max);
     }
     if let Some(&t0) = temp.first() {
         // in place: each element reads its own numerator before writing
@@ -337,9 +368,18 @@ fn planck_one(num: f64, w: f64, c: Dd) -> f64 {
     planck_quot(num, x_hi, x_lo)
 }
 
-/// One row of [`planck_wn_2d`] at the active SIMD level (`crate::simd`).
-fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64]) {
-    crate::simd::dispatch(PlanckRow { wn, num, t, row });
+/// One layer; `wn_min`/`wn_max` bound the grid, so that when every x is in
+/// (0, 700) the loop is branch-free (same arithmetic as the scalar path).
+/// The row runs at the active SIMD level (`crate::simd`).
+fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64], wn_min: f64, wn_max: f64) {
+    crate::simd::dispatch(PlanckRow {
+        wn,
+        num,
+        t,
+        row,
+        wn_min,
+        wn_max,
+    });
 }
 
 /// The arguments of [`planck_row`] as a dispatched kernel.
@@ -348,34 +388,34 @@ struct PlanckRow<'a> {
     num: &'a [f64],
     t: f64,
     row: &'a mut [f64],
+    wn_min: f64,
+    wn_max: f64,
 }
 
 impl crate::simd::Kernel for PlanckRow<'_> {
     type Output = ();
-    /// Chunks of 64: the branch-free fast path ([`quot_fast`]) for every
-    /// element, then [`planck_one`] again for the whole chunk when one element
-    /// needs another path (ν̃ = 0, x ≥ 700). Both give the same bits on the
-    /// fast path, so the result equals the scalar function.
+    /// The branch-free loop uses `simd::two_prod` for `dd_times`: one FMA
+    /// where the level has it, Dekker's product otherwise — the same bits.
     #[inline(always)]
     fn run<const FMA: bool>(self) {
-        let c = dd_over(C2, self.t);
-        let chunks = self
-            .row
-            .chunks_mut(64)
-            .zip(self.wn.chunks(64).zip(self.num.chunks(64)));
-        for (o, (w, n)) in chunks {
-            let mut slow = false;
-            for ((o, &w), &n) in o.iter_mut().zip(w).zip(n) {
-                // dd_times(c, w), with the product fused where FMA exists
+        let PlanckRow {
+            wn,
+            num,
+            t,
+            row,
+            wn_min,
+            wn_max,
+        } = self;
+        let c = dd_over(C2, t);
+        if wn_min > 0.0 && c.hi * wn_max < 700.0 {
+            for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+                // dd_times(c, w)
                 let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
-                let (x_hi, x_lo) = (p, e + c.lo * w);
-                *o = quot_fast(n, x_hi, x_lo);
-                slow |= (x_hi >= 700.0) | (w == 0.0);
+                *o = n / expm1_dd(p, e + c.lo * w);
             }
-            if slow {
-                for ((o, &w), &n) in o.iter_mut().zip(w).zip(n) {
-                    *o = planck_one(n, w, c);
-                }
+        } else {
+            for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+                *o = planck_one(n, w, c);
             }
         }
     }

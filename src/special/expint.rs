@@ -21,7 +21,8 @@
 //! n ≤ 1; Eₙ(+∞) = 0; NaN for n < 0, x < 0 or NaN x.
 //!
 //! `expn_array` runs the continued-fraction range in SIMD lanes (`CfChunk`,
-//! runtime dispatch by `crate::simd`), tested at every level (tests/simd).
+//! runtime dispatch by `crate::simd`) with the scalar arithmetic lane by
+//! lane, so the bits of `expn` (tested at every level in tests/simd).
 //!
 //! Accuracy (tests/special/expint.rs against 50-digit mpmath tables):
 //! at most 4 ulp for n = 1, 2, 3 over x ∈ [1e-300, 745] (normal results),
@@ -31,7 +32,7 @@
 use super::dd::{ln_dd, Dd};
 
 /// Euler–Mascheroni constant γ as a double-double.
-const EULER_GAMMA: Dd = Dd::new(0.577_215_664_901_532_9, -4.942_915_152_430_645_5e-18);
+const EULER_GAMMA: Dd = Dd::new(0.577_215_664_901_532_9, -4.942_915_152_430_645e-18);
 
 /// e^(−700) rounded to a double (normal: 9.86e-305).
 const EXP_M700: f64 = 9.859_676_543_759_77e-305;
@@ -56,7 +57,7 @@ const RECIP: [f64; 22] = {
 ///
 /// ```
 /// let e1 = respect::expn(1, 1.0);
-/// assert_eq!(e1, 0.219_383_934_395_520_27);
+/// assert!((e1 / 0.219_383_934_395_520_27 - 1.0).abs() < 3e-16); // mpmath: 0.21938393439552027368
 /// assert_eq!(respect::expn(2, 0.0), 1.0);
 /// assert!(respect::expn(1, -1.0).is_nan());
 /// ```
@@ -78,7 +79,9 @@ pub fn expn(n: i32, x: f64) -> f64 {
     if n == 0 {
         return exp_neg_times(x, 1.0 / x);
     }
-    if x <= 1.0 {
+    if n <= 3 && x <= 2.0 {
+        series_n123(n as usize, x)
+    } else if x <= 1.0 {
         series(n, x)
     } else {
         exp_neg_times(x, cont_frac(n, x))
@@ -94,6 +97,129 @@ fn exp_neg_times(x: f64, h: f64) -> f64 {
         // x − 700 is exact; the product stays normal until the last rounding.
         (libm::exp(700.0 - x) * h) * EXP_M700
     }
+}
+
+/// Highest power of the series tail for n ≤ 3 (x ≤ 2: 2^29/29! < 2^-64 E_n(2)).
+const KMAX: usize = 29;
+
+/// Series coefficients for n = 1, 2, 3:
+/// c_k = −(−1)^k / ((k − n + 1) k!) for k ≠ n − 1 (0 at the log term k = n − 1).
+/// `COEF_DD` holds k ≤ 5 as double-doubles, `COEF` every k as doubles.
+const COEF: [[f64; KMAX + 1]; 3] = {
+    let mut c = [[0.0; KMAX + 1]; 3];
+    let mut n = 1;
+    while n <= 3 {
+        let mut fact = 1.0;
+        let mut k = 0;
+        while k <= KMAX {
+            if k > 0 {
+                fact *= k as f64;
+            }
+            let d = k as i64 - n as i64 + 1;
+            if d != 0 {
+                let sign = if k % 2 == 0 { -1.0 } else { 1.0 };
+                c[n - 1][k] = sign / (d as f64 * fact);
+            }
+            k += 1;
+        }
+        n += 1;
+    }
+    c
+};
+
+const COEF_DD: [[Dd; 6]; 3] = {
+    let mut c = [[Dd::ZERO; 6]; 3];
+    let mut n = 1;
+    while n <= 3 {
+        let mut fact = 1.0;
+        let mut k = 0;
+        while k < 6 {
+            if k > 0 {
+                fact *= k as f64;
+            }
+            let d = k as i64 - n as i64 + 1;
+            if d != 0 {
+                // (k − n + 1) k! ≤ 600 is exact, so its dd reciprocal is ~2^-106 accurate
+                let r = Dd::recip(d as f64 * fact);
+                c[n - 1][k] = if k % 2 == 0 { r.neg() } else { r };
+            }
+            k += 1;
+        }
+        n += 1;
+    }
+    c
+};
+
+/// ψ(n) = −γ + H_{n−1} for n = 1, 2, 3 in dd.
+const PSI: [Dd; 3] = [
+    EULER_GAMMA.neg(),
+    EULER_GAMMA.neg().add(Dd::from(1.0)),
+    EULER_GAMMA.neg().add(Dd::from(1.5)),
+];
+
+/// The power series for n = 1, 2, 3 and 0 < x ≤ 2, with the terms k ≤ 5
+/// and the log term in dd and the tail k = 6…K in double (Horner), K chosen
+/// from x so that the dropped terms are below 2^-64 of the result.
+fn series_n123(n: usize, x: f64) -> f64 {
+    let c = &COEF[n - 1];
+    let cd = &COEF_DD[n - 1];
+    // (−x)^(n−1)/(n−1)! (ψ(n) − ln x)
+    let lg = PSI[n - 1].add(ln_dd(x).neg());
+    if x < 1e-6 {
+        // x² terms are below 2^-38 of the result: k ≤ 1 in dd, k = 2, 3 in double
+        let head = match n {
+            1 => lg.add_d(x),                     // −γ − ln x + x
+            2 => Dd::from(1.0).add(lg.mul_d(-x)), // 1 − x(ψ(2) − ln x)
+            _ => Dd::from(0.5).add_d(-x),         // 1/2 − x
+        };
+        let x2 = x * x;
+        let rest = match n {
+            1 => x2 * (c[2] + x * c[3]),
+            2 => x2 * (c[2] + x * c[3]),
+            _ => x2 * 0.5 * lg.hi + x2 * x * c[3],
+        };
+        return head.add_d(rest).to_f64();
+    }
+    // x^k in dd, k = 1..=5
+    let (p2, e2) = super::dd::two_prod(x, x);
+    let x2 = Dd::new(p2, e2);
+    let x3 = x2.mul_d(x);
+    let x4 = x2.mul(x2);
+    let x5 = x4.mul_d(x);
+    let pow = [Dd::from(1.0), Dd::from(x), x2, x3, x4, x5];
+    let mut sum = Dd::ZERO;
+    let mut k = 0;
+    while k < 6 {
+        if k == n - 1 {
+            // (−x)^k / k! · lg, k ≤ 2
+            let f = match k {
+                0 => lg,
+                1 => lg.mul_d(-x),
+                _ => lg.mul(x2).mul_d(0.5),
+            };
+            sum = sum.add(f);
+        } else {
+            sum = sum.add(cd[k].mul(pow[k]));
+        }
+        k += 1;
+    }
+    let kmax = if x < 1e-3 {
+        9
+    } else if x < 0.1 {
+        14
+    } else if x < 1.0 {
+        22
+    } else {
+        KMAX
+    };
+    let mut h = 0.0;
+    let mut j = kmax;
+    while j >= 6 {
+        h = c[j] + x * h;
+        j -= 1;
+    }
+    // tail = x^6 · h
+    sum.add_d(x5.hi * x * h).to_f64()
 }
 
 /// The power series for 0 < x ≤ 1, n ≥ 1.
@@ -151,30 +277,45 @@ fn series(n: i32, x: f64) -> f64 {
 /// converge faster), with a margin of 2–4 terms.
 #[inline]
 fn cf_depth(x: f64) -> u32 {
-    const TABLE: [(f64, u32); 16] = [
-        (400.0, 6),
-        (200.0, 7),
-        (100.0, 8),
-        (70.0, 9),
-        (40.0, 11),
-        (25.0, 13),
-        (16.0, 17),
-        (12.0, 19),
-        (8.0, 25),
-        (6.0, 30),
-        (4.0, 41),
-        (3.0, 50),
-        (2.0, 68),
-        (1.5, 86),
-        (1.25, 101),
-        (1.0, 122),
-    ];
-    for &(lo, d) in &TABLE {
+    for &(lo, d) in &CF_DEPTH {
         if x >= lo {
             return d;
         }
     }
     122
+}
+
+/// (breakpoint, depth) of [`cf_depth`], decreasing breakpoints.
+const CF_DEPTH: [(f64, u32); 16] = [
+    (400.0, 6),
+    (200.0, 7),
+    (100.0, 8),
+    (70.0, 9),
+    (40.0, 11),
+    (25.0, 13),
+    (16.0, 17),
+    (12.0, 19),
+    (8.0, 25),
+    (6.0, 30),
+    (4.0, 41),
+    (3.0, 50),
+    (2.0, 68),
+    (1.5, 86),
+    (1.25, 101),
+    (1.0, 122),
+];
+
+/// [`cf_depth`] as f64, branch-free (selects from the smallest breakpoint up).
+#[inline(always)]
+fn cf_depth_f(x: f64) -> f64 {
+    let mut d = 122.0;
+    let mut i = CF_DEPTH.len();
+    while i > 0 {
+        i -= 1;
+        let (lo, di) = CF_DEPTH[i];
+        d = if x >= lo { f64::from(di) } else { d };
+    }
+    d
 }
 
 /// e^x Eₙ(x) for x > 1, n ≥ 1: the continued fraction
@@ -210,10 +351,9 @@ fn cont_frac(n: i32, x: f64) -> f64 {
 }
 
 /// Fills `out[i] = Eₙ(xs[i])` (see [`expn`]); invalid values give NaN
-/// elements, as in the scalar function. For n ≥ 1 the elements with
-/// 1 < x ≤ 700 are computed 64 at a time with SIMD (the same continued
-/// fraction, possibly deeper; same 4-ulp bound, not always the scalar bits);
-/// all others are the scalar function.
+/// elements, as in the scalar function, and the same bits. For n ≥ 1 the
+/// continued fraction of the elements that need it runs 64 at a time in SIMD
+/// lanes (runtime dispatch, `crate::simd`).
 ///
 /// Errors: `BadLength` when `out.len() != xs.len()` (then `out` is untouched).
 ///
@@ -240,13 +380,12 @@ pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
 const CHUNK: usize = 64;
 
 /// One chunk of [`expn_array`] (n ≥ 1) at the active SIMD level: the lanes
-/// with 1 < x ≤ 700 run the backward continued fraction of [`cont_frac`]
-/// side by side, all to the depth of the smallest such x (deeper than a lane
-/// needs only lowers its truncation error), with the rescaling as a select,
-/// and e^(−x) from the vectorisable `exp_neg` of emission/exp.rs; every
-/// other lane (x ≤ 1, x > 700, special values) is then the scalar [`expn`].
-/// Not bitwise equal to the scalar function: tested to the same 4-ulp bound
-/// against the mpmath tables at every level (tests/simd).
+/// in the continued-fraction range of [`expn`] (x > 2 for n ≤ 3, x > 1
+/// otherwise, x ≤ 700) run the backward recurrence of [`cont_frac`] side by
+/// side, each from its own depth (a lane waits, by a select, until k reaches
+/// its depth) with the rescaling as a select, so every lane does exactly the
+/// scalar arithmetic; then e^(−x) · h as [`exp_neg_times`]. Every other lane
+/// is the scalar [`expn`]. Bitwise equal to the scalar function.
 struct CfChunk<'a> {
     n: i32,
     xs: &'a [f64],
@@ -261,49 +400,59 @@ impl crate::simd::Kernel for CfChunk<'_> {
         let m = xs.len().min(out.len()).min(CHUNK);
         let (xs, out) = (&xs[..m], &mut out[..m]);
         let nf = f64::from(n);
-        let mut xmin = f64::INFINITY;
-        let mut any = false;
-        for &x in xs {
-            let cf = (x > 1.0) & (x <= 700.0);
-            xmin = if cf && x < xmin { x } else { xmin };
-            any |= cf;
+        let lo = if n <= 3 { 2.0 } else { 1.0 };
+        let in_cf = |x: f64| (x > lo) & (x <= 700.0);
+        let mut p = [0.0f64; CHUNK];
+        let mut q = [1.0f64; CHUNK];
+        let mut xn = [0.0f64; CHUNK];
+        let mut depth = [0.0f64; CHUNK];
+        let (p, q, xn, depth) = (&mut p[..m], &mut q[..m], &mut xn[..m], &mut depth[..m]);
+        let mut dmax = 0.0f64;
+        for (((p, xn), d), &x) in p
+            .iter_mut()
+            .zip(xn.iter_mut())
+            .zip(depth.iter_mut())
+            .zip(xs)
+        {
+            // lanes outside the range get depth 0 (no update) and are replaced below
+            *d = if in_cf(x) { cf_depth_f(x) } else { 0.0 };
+            *xn = x + nf;
+            *p = *xn + 2.0 * *d;
+            dmax = if *d > dmax { *d } else { dmax };
         }
-        if any {
-            let depth = cf_depth(xmin);
-            let mut p = [0.0f64; CHUNK];
-            let mut q = [1.0f64; CHUNK];
-            let mut xn = [0.0f64; CHUNK];
-            let (p, q, xn) = (&mut p[..m], &mut q[..m], &mut xn[..m]);
-            let df = f64::from(depth);
-            for ((p, xn), &x) in p.iter_mut().zip(xn.iter_mut()).zip(xs) {
-                // x ≤ 1 lanes compute a harmless value, replaced below
-                *xn = x + nf;
-                *p = *xn + 2.0 * df;
-            }
-            let mut k = depth;
-            while k >= 1 {
-                let kf = f64::from(k);
-                let a = -kf * (nf + kf - 1.0);
-                let b2 = 2.0 * (kf - 1.0);
-                for ((p, q), &xn) in p.iter_mut().zip(q.iter_mut()).zip(xn.iter()) {
-                    let next = (xn + b2) * *p + a * *q;
-                    // exact power-of-two rescaling keeps the recurrence in range
-                    let big = next.abs() > 1e150;
-                    const S: f64 = 1.0 / 1.157_920_892_373_162e77; // 2^-256
-                    let s = if big { S } else { 1.0 };
-                    *q = *p * s;
-                    *p = next * s;
-                }
-                k -= 1;
-            }
-            for ((o, &x), (&p, &q)) in out.iter_mut().zip(xs).zip(p.iter().zip(q.iter())) {
-                *o = crate::emission::exp::exp_neg(-x) * (q / p);
-            }
-        }
-        for (o, &x) in out.iter_mut().zip(xs) {
-            if !((x > 1.0) & (x <= 700.0)) {
+        if dmax == 0.0 {
+            for (o, &x) in out.iter_mut().zip(xs) {
                 *o = expn(n, x);
             }
+            return;
+        }
+        let mut kf = dmax;
+        while kf >= 1.0 {
+            let a = -kf * (nf + kf - 1.0);
+            let b2 = 2.0 * (kf - 1.0);
+            for (((p, q), &xn), &d) in p
+                .iter_mut()
+                .zip(q.iter_mut())
+                .zip(xn.iter())
+                .zip(depth.iter())
+            {
+                let next = (xn + b2) * *p + a * *q;
+                // exact power-of-two rescaling keeps the recurrence in range
+                const S: f64 = 1.0 / 1.157_920_892_373_162e77; // 2^-256
+                let s = if next.abs() > 1e150 { S } else { 1.0 };
+                let on = kf <= d;
+                let (np, nq) = (next * s, *p * s);
+                *q = if on { nq } else { *q };
+                *p = if on { np } else { *p };
+            }
+            kf -= 1.0;
+        }
+        for ((o, &x), (&p, &q)) in out.iter_mut().zip(xs).zip(p.iter().zip(q.iter())) {
+            *o = if in_cf(x) {
+                exp_neg_times(x, q / p)
+            } else {
+                expn(n, x)
+            };
         }
     }
 }

@@ -218,15 +218,24 @@ fn expn_array_within_4_ulp_of_mpmath_at_every_level() {
 }
 
 #[test]
-fn expn_array_matches_scalar_outside_the_cf_range() {
-    // x ≤ 1, x > 700, 0, inf and NaN lanes are the scalar function itself
-    let mut xs: Vec<f64> = uniform(257, 21)
+fn expn_array_bitwise_equal_to_scalar_at_every_level() {
+    // both sides of every continued-fraction depth breakpoint, the series
+    // ranges, x > 700, 0, inf, NaN and negative lanes, mixed within chunks
+    let mut xs: Vec<f64> = uniform(517, 21)
         .iter()
         .map(|u| 10f64.powf(6.0 * u - 4.0))
         .collect();
+    for b in [
+        1.0, 1.25, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 25.0, 40.0, 70.0, 100.0, 200.0, 400.0,
+    ] {
+        xs.extend([
+            f64::from_bits(f64::to_bits(b) - 1),
+            b,
+            f64::from_bits(f64::to_bits(b) + 1),
+        ]);
+    }
     xs.extend([
         0.0,
-        1.0,
         700.0,
         700.5,
         745.0,
@@ -235,21 +244,18 @@ fn expn_array_matches_scalar_outside_the_cf_range() {
         f64::NAN,
         -1.0,
     ]);
-    for n in [1, 2, 3] {
-        for &level in available() {
+    for n in [0, 1, 2, 3, 4, 7, 50] {
+        same_at_every_level("expn_array", || {
             let mut out = vec![0.0; xs.len()];
-            with_level(level, || respect::expn_array(n, &xs, &mut out)).unwrap();
+            respect::expn_array(n, &xs, &mut out).unwrap();
             for (&x, &o) in xs.iter().zip(&out) {
                 let s = respect::expn(n, x);
-                if !(x > 1.0 && x <= 700.0) {
-                    assert_eq!(o.to_bits(), s.to_bits(), "n {n} x {x} {level:?}");
-                } else {
-                    assert!(
-                        ((o - s) / s).abs() < 8.0 * f64::EPSILON,
-                        "n {n} x {x}: {o} vs {s}"
-                    );
-                }
+                assert!(
+                    o.to_bits() == s.to_bits() || (o.is_nan() && s.is_nan()),
+                    "n {n} x {x}: {o} vs {s}"
+                );
             }
-        }
+            bits(&out)
+        });
     }
 }
