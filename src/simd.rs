@@ -2,8 +2,8 @@
 //! outside `src/ffi/`.
 //!
 //! The default x86_64 target enables only SSE2. The hot kernels (intensity,
-//! optical depth, the Planck function and E_n arrays) are written once as
-//! `#[inline(always)]` bodies behind the [`Kernel`] trait; [`dispatch`] runs a
+//! optical depth, Planck 2-D rows, the continued fraction of E_n arrays) are written once as
+//! `#[inline(always)]` bodies behind the (private) `Kernel` trait; `dispatch` runs a
 //! body inside one of three instantiations:
 //! - [`SimdLevel::Avx512`]: `#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]`;
 //! - [`SimdLevel::Avx2`]: `#[target_feature(enable = "avx2,fma")]`;
@@ -14,7 +14,10 @@
 //! only; no allocation) and can be capped per thread by [`with_level`] (tests
 //! and benchmarks compare the levels with it). Rust never contracts `a * b + c`
 //! into an FMA by itself, so a body that uses no explicit `mul_add` gives
-//! bit-identical results at every level (tested in tests/simd).
+//! bit-identical results at every level; the one FMA use, `two_prod`, is an
+//! exact product and so bitwise equal to Dekker's (tested in tests/simd:
+//! intensity, flux, optical depth, Planck 2-D and `expn_array` are the same
+//! bits at every level available on the machine).
 //!
 //! `unsafe` here: calling a `#[target_feature]` function from a context
 //! without those features; each call is preceded by the check that the CPU has
