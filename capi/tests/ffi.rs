@@ -307,12 +307,12 @@ fn install_and_pkg_config() {
         .split_whitespace()
         .map(String::from)
         .collect();
-    let exe = tmp.join("test_core-installed");
+    // The example's own flags only: no -I/-L into the source or build tree
+    // (-lm is the example's own need, for pow/exp).
+    let exe = tmp.join("emission_column-installed");
     run(Command::new("gcc")
-        .args(CFLAGS)
-        .arg("-I")
-        .arg(root().join("ffi-tests/c"))
-        .arg(root().join("ffi-tests/c/test_core.c"))
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1"])
+        .arg(root().join("c-examples/emission_column.c"))
         .args(&flags)
         .arg("-lm")
         .arg("-o")
@@ -322,7 +322,8 @@ fn install_and_pkg_config() {
         ldd.contains(&lib.join("librespect.so.0").display().to_string()),
         "{ldd}"
     );
-    run(Command::new(&exe).env("LD_LIBRARY_PATH", &lib));
+    let text = run(Command::new(&exe).env("LD_LIBRARY_PATH", &lib));
+    assert!(text.contains("all checks passed"), "{text}");
 
     let stage = tmp.join("stage");
     make(&[
