@@ -464,3 +464,139 @@ fn c_examples_build_and_run() {
         }
     }
 }
+
+/// A fenced block of README.md: its info string and its text.
+fn readme_blocks() -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let (mut blocks, mut cur): (Vec<(String, String)>, Option<(String, String)>) = (vec![], None);
+    for line in text.lines() {
+        match (&mut cur, line.strip_prefix("```")) {
+            (None, Some(info)) => cur = Some((info.trim().to_string(), String::new())),
+            (Some(_), Some("")) => blocks.push(cur.take().unwrap()),
+            (Some((_, body)), _) => {
+                body.push_str(line);
+                body.push('\n');
+            }
+            (None, None) => {}
+        }
+    }
+    assert!(cur.is_none(), "README.md: unterminated code block");
+    blocks
+}
+
+/// The quick starts of README.md `## Embedding`: the Rust and C blocks are
+/// the files examples/readme_quickstart.rs (run by tests/readme) and
+/// c-examples/quickstart.c (built and run here and by
+/// `c_examples_build_and_run`), verbatim; every `sh readme-test` block is run
+/// by bash (in a scratch tree of symlinks to the repository, HOME = a
+/// temporary prefix), every `python readme-test` block by python3 without
+/// numpy and by `$RESPECT_PYTHON` with it (`pyratbay`-tagged ones only where
+/// Pyrat Bay imports). A README snippet that stops working fails this test.
+#[test]
+fn readme_snippets() {
+    let blocks = readme_blocks();
+    let start = blocks
+        .iter()
+        .position(|(_, b)| b.contains("Quick start (Rust)"))
+        .expect("README.md: the Rust quick start block is missing");
+    let mut verbatim = 0;
+    for (info, body) in &blocks[start..] {
+        let file = match info.as_str() {
+            "rust" => "examples/readme_quickstart.rs",
+            "c" => "c-examples/quickstart.c",
+            _ => continue,
+        };
+        let want = std::fs::read_to_string(root().join(file)).unwrap();
+        assert_eq!(body, &want, "README.md block differs from {file}");
+        verbatim += 1;
+    }
+    assert_eq!(verbatim, 2, "README.md: Rust and C quick starts expected");
+
+    let tmp = out_dir().join("readme");
+    let _ = std::fs::remove_dir_all(&tmp);
+    let (home, work, scratch) = (tmp.join("home"), tmp.join("work"), tmp.join("tmp"));
+    for d in [&home, &work, &scratch] {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    for e in std::fs::read_dir(root()).unwrap() {
+        let e = e.unwrap();
+        let name = e.file_name();
+        if name != "target" && name != ".git" {
+            std::os::unix::fs::symlink(e.path(), work.join(&name)).unwrap();
+        }
+    }
+    let gfortran = Command::new("gfortran").arg("--version").output().is_ok();
+    let mut script = String::from("set -euo pipefail\n");
+    let mut nsh = 0;
+    for (info, body) in &blocks[start..] {
+        let tags: Vec<&str> = info.split_whitespace().collect();
+        if tags.first() == Some(&"sh") && tags.contains(&"readme-test") {
+            if tags.contains(&"fortran") && !gfortran {
+                assert!(
+                    std::env::var_os("CI").is_none(),
+                    "gfortran is missing in CI"
+                );
+                eprintln!("NOTICE: gfortran not found; README Fortran snippet not run");
+                continue;
+            }
+            script.push_str(body);
+            nsh += 1;
+        }
+    }
+    assert!(nsh >= 1, "no `sh readme-test` block in README.md");
+    let build = Path::new(env!("CARGO_TARGET_TMPDIR")).join("install-build");
+    let text = run(Command::new("bash")
+        .arg("-c")
+        .arg(&script)
+        .current_dir(&work)
+        .env("HOME", &home)
+        .env("TMPDIR", &scratch)
+        .env("CARGO_TARGET_DIR", &build)
+        .env("CARGO", env!("CARGO")));
+    assert!(text.contains("respect 0.1.0: F = "), "{text}");
+    println!("README sh blocks ({nsh}):\n{text}");
+
+    let numpy_py = std::env::var("RESPECT_PYTHON").ok();
+    let has_pyratbay = numpy_py.as_deref().is_some_and(|py| {
+        Command::new(py)
+            .args(["-c", "import pyratbay"])
+            .output()
+            .is_ok_and(|o| o.status.success())
+    });
+    let mut npy = 0;
+    for (info, body) in &blocks[start..] {
+        let tags: Vec<&str> = info.split_whitespace().collect();
+        if tags.first() != Some(&"python") || !tags.contains(&"readme-test") {
+            continue;
+        }
+        let mut runs: Vec<(&str, bool)> = vec![];
+        if tags.contains(&"pyratbay") {
+            if has_pyratbay {
+                runs.push((numpy_py.as_deref().unwrap(), false));
+            } else {
+                assert!(
+                    std::env::var("RESPECT_REQUIRE_PYRATBAY").as_deref() != Ok("1"),
+                    "RESPECT_REQUIRE_PYRATBAY=1 but RESPECT_PYTHON cannot import pyratbay"
+                );
+                eprintln!("NOTICE: no Pyrat Bay; README drop-in snippet not run");
+            }
+        } else {
+            runs.push(("python3", true));
+            if let Some(py) = numpy_py.as_deref() {
+                runs.push((py, false));
+            }
+        }
+        for (py, no_numpy) in runs {
+            let text = run(Command::new(py)
+                .arg("-c")
+                .arg(body)
+                .current_dir(&scratch)
+                .env("PYTHONPATH", root().join("python"))
+                .env("RESPECT_LIB", lib_dir().join("librespect.so"))
+                .env("RESPECT_NO_NUMPY", if no_numpy { "1" } else { "0" }));
+            println!("README python block under {py}:\n{text}");
+            npy += 1;
+        }
+    }
+    assert!(npy >= 1, "no `python readme-test` block ran");
+}
