@@ -75,14 +75,20 @@ fn pyratbay_emission_spectrum_with_dropins() {
          Planck ratio formula {planck_formula:.2e}; Planck offset (respect/Pyrat Bay - 1): \
          Rayleigh-Jeans {off_rj:.4e}, 1000 cm-1 and 100 K {off_1000:.4e}"
     );
-    assert!(t_guillot < 1e-12, "Guillot temperatures differ by {t_guillot:e}");
+    assert!(
+        t_guillot < 1e-12,
+        "Guillot temperatures differ by {t_guillot:e}"
+    );
     assert!(t_madhu < 1e-12, "Madhu temperatures differ by {t_madhu:e}");
     assert_eq!(t_bad, 0.0, "Madhu p1 > p3 must give zeros as Pyrat Bay");
     assert!(i_rel < 1e-12, "intensity differs by {i_rel:e}");
     assert!(planck_formula < 1e-10, "{planck_formula:e}");
     assert_eq!(mask, 0.0, "blackbody_wn_2D(last=...) wrote other rows");
     // k86/k18 - 1 in the Rayleigh-Jeans limit
-    assert!((off_rj - (1.380649 / 1.380658 - 1.0)).abs() < 1e-9, "{off_rj:e}");
+    assert!(
+        (off_rj - (1.380649 / 1.380658 - 1.0)).abs() < 1e-9,
+        "{off_rj:e}"
+    );
     assert!(off_1000 < -8e-5 && off_1000 > -8.6e-5, "{off_1000:e}");
 
     for profile in ["guillot", "madhu"] {
