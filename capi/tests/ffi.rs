@@ -466,9 +466,11 @@ fn c_examples_build_and_run() {
 }
 
 /// A fenced block of README.md: its info string and its text.
-fn readme_blocks() -> Vec<(String, String)> {
+type Block = (String, String);
+
+fn readme_blocks() -> Vec<Block> {
     let text = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let (mut blocks, mut cur): (Vec<(String, String)>, Option<(String, String)>) = (vec![], None);
+    let (mut blocks, mut cur): (Vec<Block>, Option<Block>) = (vec![], None);
     for line in text.lines() {
         match (&mut cur, line.strip_prefix("```")) {
             (None, Some(info)) => cur = Some((info.trim().to_string(), String::new())),
