@@ -115,6 +115,26 @@ class TestProfiles(unittest.TestCase):
         with self.assertRaises(TypeError):
             respect.tp_guillot("abc", GUILLOT)
 
+    def test_every_status_has_its_exception(self):
+        names = {1: "NullPointerError", 2: "BadLengthError", 3: "NonFiniteError", 4: "DomainError",
+                 5: "NullspaceError", 6: "SingularError", 7: "PanicError", 8: "NotMonotonicError",
+                 9: "NotPSDError", 10: "BadOptionError", 11: "MisalignedError", 12: "OverlapError"}
+        for code, name in names.items():
+            with self.assertRaises(getattr(respect, name)) as cm:
+                respect._check(code)
+            self.assertIsInstance(cm.exception, respect.RespectError)
+            self.assertEqual(cm.exception.status, code)
+            self.assertIn(respect.api.status_message(code).decode(), str(cm.exception))
+        respect._check(0)
+
+    @unittest.skipUnless(respect.HAVE_NUMPY, "numpy not available")
+    def test_out_aliasing_an_input_is_rejected_not_copied(self):
+        import numpy as np
+        p = np.array(P)
+        with self.assertRaises(respect.OverlapError):
+            respect.tp_guillot(p, np.array(GUILLOT), out=p)
+        self.assertEqual(p.tolist(), P)
+
     @unittest.skipUnless(respect.HAVE_NUMPY, "numpy not available")
     def test_numpy_paths(self):
         import numpy as np
