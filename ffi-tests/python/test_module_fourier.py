@@ -184,6 +184,31 @@ class TestFourier(unittest.TestCase):
         with self.assertRaises(ValueError):
             respect.disk_flux_nodes(4, nodes, [1.0] * 5, 1, [0.5])
 
+    def test_disk_flux(self):
+        # isothermal slices, LINEAR scheme: I = B at every mu, so F = pi B (uniform planet)
+        nl, nw, ns = 6, 2, 4
+        b = [1000.0, 2500.0]
+        tau = [[[0.5 * k * (w + 1) for w in range(nw)] for k in range(nl)] for _ in range(ns)]
+        bb = [[b[:] for _ in range(nl)] for _ in range(ns)]
+        phase = [0.0, 0.25, 0.5]  # terminators on cell edges of the 16 x 32 grid
+        for nnode in (0, 4):
+            f = L(respect.disk_flux(arr(tau), arr(bb), arr(phase), scheme="linear", nnode=nnode,
+                                    nlat=16, nlon=32))
+            for p in range(3):
+                for w in range(nw):
+                    self.assertTrue(close(f[p][w], math.pi * b[w], 1e-12), (nnode, p, w, f[p][w]))
+        # a hot dayside slice: brighter at eclipse (phase 0.5) than at transit
+        bb[ns // 2] = [[2 * v for v in b] for _ in range(nl)]
+        ideep = [[nl - 1] * nw for _ in range(ns)]
+        f = L(respect.disk_flux(tau, bb, phase, ideep=ideep, scheme="linear", nlat=16, nlon=32))
+        self.assertGreater(f[2][0], f[0][0])
+        with self.assertRaises(ValueError):
+            respect.disk_flux(tau, bb, phase, ideep=ideep[:-1])
+        with self.assertRaises(respect.RespectError):
+            respect.disk_flux(tau, bb, phase, nlat=16, nlon=30)  # nslice does not divide nlon
+        with self.assertRaises(ValueError):
+            respect.disk_flux(tau, [r[:-1] for r in bb], phase)
+
     def test_errors(self):
         with self.assertRaises(ValueError):
             respect.phase_curve([1.0, 2.0], XI)                  # even coefficient count

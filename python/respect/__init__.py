@@ -803,7 +803,38 @@ def montecarlo_map_stevenson2014(params, sigma, period, phi, ndraw, seed, percen
     return _result(mb), _result(sb), (None if pb is None else _result(pb))
 
 
+def disk_flux(tau, bbody, phase, ideep=None, itop=0, scheme="trapezoid", nnode=0, nlat=32, nlon=64,
+              out=None):
+    """Disk-integrated flux [nphase][nwave] of a planet of nslice column slices
+    (tau, bbody [nslice][nlayers][nwave]; ideep [nslice][nwave] int32 or None)
+    at orbital `phase` in [0, 1); nnode = 0: exact mode, else that many
+    Gauss-Legendre nodes in mu. A uniform planet of intensity I gives pi I."""
+    t = _inp(tau, "tau", 3)
+    ns, nl, nw = t.shape
+    b = _inp(bbody, "bbody", 3, shape=tuple(t.shape))
+    d = None
+    if ideep is not None:
+        if _np is not None and isinstance(ideep, _np.ndarray):
+            if ideep.shape != (ns, nw):
+                raise ValueError(f"ideep: shape {ideep.shape}, expected {(ns, nw)}")
+            d = _inp_i32(ideep.reshape(-1) if ideep.flags.c_contiguous else ideep, "ideep", ns * nw)
+        else:
+            rows = [list(r) for r in ideep]
+            if len(rows) != ns or any(len(r) != nw for r in rows):
+                raise ValueError(f"ideep: expected shape {(ns, nw)}")
+            d = _inp_i32([v for r in rows for v in r], "ideep", ns * nw)
+    ph = _inp(phase, "phase")
+    sch = _option(scheme, _SCHEMES, "scheme")
+    nscr = api.disk_flux_scratch_len(nlat, nlon, ns, nw, ph.n, nnode)
+    scr = (_D * max(nscr, 1))()
+    ob = _out(out, (ph.n, nw))
+    _check(api.disk_flux(nlat, nlon, ns, t.ptr, b.ptr, nl, nw, _ptr(d), itop, sch, nnode, ph.ptr, ph.n,
+                         ctypes.cast(scr, _PD), nscr, ob.ptr))
+    return _result(ob)
+
+
 __all__ += [
+    "disk_flux",
     "RT_TRAPEZOID", "RT_LINEAR", "MADHU_RAW", "MADHU_SMOOTH", "CRITERION_BIC", "CRITERION_AIC",
     "tp_guillot", "tp_guillot_jacobian", "tp_madhu", "tp_madhu_jacobian", "tp_isothermal",
     "tp_isothermal_jacobian", "optical_depth", "optical_depth_pressure", "intensity", "flux",
