@@ -264,11 +264,17 @@ fn python_ctypes_tests_numpy() {
     run_python_tests(&py, false);
 }
 
+/// `install_and_pkg_config` and `readme_snippets` both run `make install`
+/// with the same CARGO_TARGET_DIR: one at a time, so that neither copies a
+/// library the other is relinking.
+static INSTALL_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// `make install` into a temporary prefix (through DESTDIR too), then a C
 /// program built with `pkg-config --cflags --libs respect` alone, and
 /// `make uninstall` removing every installed file.
 #[test]
 fn install_and_pkg_config() {
+    let _serial = INSTALL_LOCK.lock().unwrap_or_else(|e| e.into_inner());
     let tmp = out_dir().join("install");
     let _ = std::fs::remove_dir_all(&tmp);
     let prefix = tmp.join("prefix");
@@ -547,6 +553,7 @@ fn readme_snippets() {
     }
     assert!(nsh >= 1, "no `sh readme-test` block in README.md");
     let build = Path::new(env!("CARGO_TARGET_TMPDIR")).join("install-build");
+    let serial = INSTALL_LOCK.lock().unwrap_or_else(|e| e.into_inner());
     let text = run(Command::new("bash")
         .arg("-c")
         .arg(&script)
@@ -555,6 +562,7 @@ fn readme_snippets() {
         .env("TMPDIR", &scratch)
         .env("CARGO_TARGET_DIR", &build)
         .env("CARGO", env!("CARGO")));
+    drop(serial);
     assert!(text.contains("respect 0.1.0: F = "), "{text}");
     println!("README sh blocks ({nsh}):\n{text}");
 
