@@ -14,7 +14,24 @@ raises a :class:`RespectError` subclass carrying the status and the library's
 message; wrong dtype (``TypeError``), non-contiguous arrays, wrong shapes and
 mismatched lengths (``ValueError``) are caught here, before the call.
 Output arrays passed as ``out=`` must be float64 and C-contiguous: they are
-written in place, never copied.
+written in place, never copied (an ``out`` aliasing an input is an
+OverlapError); on any error they are left untouched.
+
+Wrappers (shapes as the C header: ``[nlayers][nwave]`` etc.; a 2-D input is a
+2-D numpy array or a list of rows): profiles ``tp_guillot``, ``tp_madhu``,
+``tp_isothermal`` and their ``*_jacobian`` (``[nlayers][nparams]``);
+``planck_wn``, ``planck_wn_2d``; ``optical_depth``, ``optical_depth_pressure``
+(-> ``(tau, ideep)``); ``intensity`` (``[nmu][nwave]``), ``flux``,
+``flux_gauss``, ``flux_e3``, ``gauss_legendre_mu``, ``pyratbay_angles``,
+``cloud_deck``, ``intensity_jacobian`` (``[nmu][nlayers][nwave]``),
+``flux_jacobian``; Fourier ``phase_curve``, ``longitude_map``, ``map_sigma``,
+``map_sigma_diag``, ``map_difference``, ``fourier_fit``, ``select_order``,
+``stevenson2014_to_fourier``, ``stevenson2017_to_fourier``,
+``resolve_spectra``, ``map_minimum``, ``montecarlo_map``,
+``nonnegative_fraction``, ``montecarlo_map_stevenson2014/2017``; disk
+``disk_weights``, ``disk_flux_nodes``, ``disk_flux``; ``expn``,
+``expn_array``. Options are names (``scheme="linear"``,
+``criterion="aic"``) or the integer constants.
 """
 import ctypes
 import ctypes.util
