@@ -28,6 +28,31 @@ class TestEmission(unittest.TestCase):
         self.assertEqual(len(b), 2)
         self.assertTrue(all(close(b[1][w], planck(WN[w], 900.0), 1e-13) for w in range(NW)))
 
+    def test_planck_wl_and_dt(self):
+        from _module_common import C, H, KB
+        for wl in (0.8, 1.4, 4.5, 20.0):
+            for t in (300.0, 1500.0):
+                lam = wl * 1e-4  # cm
+                want = 2 * H * C * C / lam ** 5 / math.expm1(H * C / (lam * KB * t)) * 1e-4  # per micron
+                self.assertTrue(close(respect.planck_wl(wl, t), want, 1e-13), (wl, t))
+        for wn in WN:
+            for t in (300.0, 1500.0):
+                x = H * C * wn / (KB * t)
+                want = planck(wn, t) * x * math.exp(x) / math.expm1(x) / t
+                self.assertTrue(close(respect.planck_wn_dt(wn, t), want, 1e-12))
+        temps = [500.0, 900.0]
+        bl = L(respect.planck_wl_2d(arr([1.0, 2.0]), arr(temps)))
+        self.assertEqual(bl[1][0], respect.planck_wl(1.0, 900.0))
+        dt = L(respect.planck_wn_dt_2d(arr(WN), arr(temps)))
+        self.assertEqual(dt[0][3], respect.planck_wn_dt(WN[3], 500.0))
+        self.assertTrue(math.isnan(respect.planck_wl(-1.0, 300.0)))
+        with self.assertRaises(respect.DomainError):
+            respect.planck_wl_2d([0.0], [300.0])
+        with self.assertRaises(respect.DomainError):
+            respect.planck_wn_dt_2d([1000.0], [-3.0])
+        with self.assertRaises(respect.BadLengthError):
+            respect.planck_wn_dt_2d([], [300.0])
+
     def test_optical_depth_extinction(self):
         z = [1e8 * (1 - k / (NL - 1)) for k in range(NL)]  # decreasing altitude (cm)
         ext = [[1e-8 * (1 + w) * math.exp(k / 5) for w in range(NW)] for k in range(NL)]
@@ -151,6 +176,16 @@ class TestEmission(unittest.TestCase):
         self.assertTrue(all(close(jt[k][w], 2 * jf[k][w], 1e-15) for k in range(NL) for w in range(NW)))
         jit = L(respect.intensity_jacobian(tau, bb, mu, dbdt=dbdt))
         self.assertTrue(close(jit[2][5][1], 2 * ji[2][5][1], 1e-15))
+        # dF/dT_k with dbdt = planck_wn_dt_2d against a finite difference in T_k
+        jft = L(respect.flux_jacobian(tau, bb, mu, wt, dbdt=respect.planck_wn_dt_2d(WN, temp)))
+        k = 4
+        up, dn = list(temp), list(temp)
+        up[k] += 1e-3
+        dn[k] -= 1e-3
+        fu = L(respect.flux(tau, L(respect.planck_wn_2d(WN, up)), mu, wt))
+        fd = L(respect.flux(tau, L(respect.planck_wn_2d(WN, dn)), mu, wt))
+        for w in range(NW):
+            self.assertTrue(close(jft[k][w], (fu[w] - fd[w]) / 2e-3, 1e-6, 1e-8))
 
     def test_errors(self):
         tau, bb = linear_column([1.0] * NW, [0.0] * NW, 5.0)

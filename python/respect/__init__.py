@@ -20,7 +20,8 @@ OverlapError); on any error they are left untouched.
 Wrappers (shapes as the C header: ``[nlayers][nwave]`` etc.; a 2-D input is a
 2-D numpy array or a list of rows): profiles ``tp_guillot``, ``tp_madhu``,
 ``tp_isothermal`` and their ``*_jacobian`` (``[nlayers][nparams]``);
-``planck_wn``, ``planck_wn_2d``; ``optical_depth``, ``optical_depth_pressure``
+``planck_wn``, ``planck_wl`` (per micron), ``planck_wn_dt`` (dB/dT) and
+their ``*_2d`` forms; ``optical_depth``, ``optical_depth_pressure``
 (-> ``(tau, ideep)``); ``intensity`` (``[nmu][nwave]``), ``flux``,
 ``flux_gauss``, ``flux_e3``, ``gauss_legendre_mu``, ``pyratbay_angles``,
 ``cloud_deck``, ``intensity_jacobian`` (``[nmu][nlayers][nwave]``),
@@ -341,6 +342,32 @@ def planck_wn_2d(wn, temp, out=None):
     w, t = _inp(wn, "wn"), _inp(temp, "temp")
     ob = _out(out, (t.n, w.n))
     _check(api.planck_wn_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
+    return _result(ob)
+
+
+def planck_wl(wl_um, temp):
+    """Planck intensity per unit wavelength (erg s-1 cm-2 sr-1 um-1) at wl_um (micron), temp (K)."""
+    return api.planck_wl(wl_um, temp)
+
+
+def planck_wn_dt(wn, temp):
+    """dB/dT of the Planck intensity per unit wavenumber (erg s-1 cm-2 sr-1 cm K-1)."""
+    return api.planck_wn_dt(wn, temp)
+
+
+def planck_wl_2d(wl_um, temp, out=None):
+    """B_lambda(wl_um, T) on a [nlayers][nwave] grid (per micron)."""
+    w, t = _inp(wl_um, "wl_um"), _inp(temp, "temp")
+    ob = _out(out, (t.n, w.n))
+    _check(api.planck_wl_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
+    return _result(ob)
+
+
+def planck_wn_dt_2d(wn, temp, out=None):
+    """dB/dT(wn, T) on a [nlayers][nwave] grid (the dbdt of the Jacobians)."""
+    w, t = _inp(wn, "wn"), _inp(temp, "temp")
+    ob = _out(out, (t.n, w.n))
+    _check(api.planck_wn_dt_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
     return _result(ob)
 
 
@@ -851,7 +878,7 @@ def disk_flux(tau, bbody, phase, ideep=None, itop=0, scheme="trapezoid", nnode=0
 
 
 __all__ += [
-    "disk_flux",
+    "disk_flux", "planck_wl", "planck_wn_dt", "planck_wl_2d", "planck_wn_dt_2d",
     "RT_TRAPEZOID", "RT_LINEAR", "MADHU_RAW", "MADHU_SMOOTH", "CRITERION_BIC", "CRITERION_AIC",
     "tp_guillot", "tp_guillot_jacobian", "tp_madhu", "tp_madhu_jacobian", "tp_isothermal",
     "tp_isothermal_jacobian", "optical_depth", "optical_depth_pressure", "intensity", "flux",
