@@ -66,6 +66,23 @@ impl Trig {
         if m1 == 0.0 {
             return (0.0, self.m[0]);
         }
+        if !(m3.is_finite() && self.m[0].is_finite()) {
+            // The bounds overflow (|coefficients| near f64::MAX) or a
+            // coefficient is not finite: nothing would ever be pruned and the
+            // subdivision would visit ~2^33 intervals. Solve the problem
+            // scaled by 2^-16 (exact) when the coefficients are finite.
+            const SCALE: f64 = 65536.0;
+            let n = n_coef(self.order);
+            if self.m[..n].iter().all(|v| v.is_finite()) {
+                let mut m = [0.0; MAX_COEF];
+                for (d, s) in m[..n].iter_mut().zip(&self.m[..n]) {
+                    *d = s / SCALE;
+                }
+                let (phi, v) = Trig::new(&m[..n], self.order).minimum();
+                return (phi, v * SCALE);
+            }
+            return (0.0, f64::NAN);
+        }
         const NBASE: usize = 16;
         const HMIN: f64 = 1e-9;
         let mut best = (0.0, f64::INFINITY);
@@ -139,6 +156,10 @@ fn prepare(coef: &[f64], order: usize) -> Result<Trig> {
     }
     let mut m = [0.0; MAX_COEF];
     map_coefficients(coef, order, &mut m[..n_coef(order)])?;
+    if !m.iter().all(|v| v.is_finite()) {
+        // finite phase-curve coefficients whose map coefficients overflow
+        return Err(Error::Domain);
+    }
     Ok(Trig::new(&m[..n_coef(order)], order))
 }
 
@@ -146,7 +167,8 @@ fn prepare(coef: &[f64], order: usize) -> Result<Trig> {
 /// coefficients `coef` (`[F0, C1, D1, …]`, order ≤ 4): returns
 /// `(φ_min in [0, 2π), J(φ_min))`.
 ///
-/// Errors: `BadLength`, `NonFinite`, `Nullspace`.
+/// Errors: `BadLength`, `NonFinite`, `Nullspace`; `Domain` if the map
+/// coefficients overflow (|coefficients| near `f64::MAX`).
 ///
 /// ```
 /// // J = 1 + 3·0.1 cos 2φ has its minimum 0.7 at φ = π/2
