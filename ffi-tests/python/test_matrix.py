@@ -432,6 +432,13 @@ class TestMatrix(unittest.TestCase):
             if sp is not None:
                 self.assertEqual(list(sp["args"]), list(API[name][2]), f"{name}: spec args out of header order")
 
+    def test_c_matrix_is_generated_from_these_specs(self):
+        spec = importlib.util.spec_from_file_location("gen_c_matrix", ROOT / "scripts" / "gen_c_matrix.py")
+        gen = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(gen)
+        self.assertEqual(gen.OUT.read_text(), gen.generate(),
+                         "ffi-tests/c/test_matrix.c is stale: run python3 scripts/gen_c_matrix.py")
+
     def each(self):
         for name, sp in SPECS.items():
             if sp is not None:
