@@ -1,0 +1,50 @@
+//! Disk weights and node-mode disk flux on arbitrary grids, nodes, phases.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+use respect::ffi::*;
+use respect_fuzz::{check, check_nonfinite, out, Bytes};
+
+fuzz_target!(|data: &[u8]| {
+    let mut b = Bytes(data);
+    let which = b.u8() % 2;
+    let (nlat, nlon, nslice) = (b.len(12), b.len(24), b.len(8));
+    let (nnode, nphase, nwave) = (b.len(6), b.len(4), b.len(3));
+    let nodes = b.vec(nnode);
+    let phase = b.vec(nphase);
+    let inodes = b.vec(nslice * nnode * nwave);
+    let st;
+    if which == 0 {
+        let mut o = out(nphase * nslice * nnode);
+        st = unsafe {
+            respect_disk_weights(
+                nlat,
+                nlon,
+                nslice,
+                nodes.as_ptr(),
+                nnode,
+                phase.as_ptr(),
+                nphase,
+                o.as_mut_ptr(),
+            )
+        };
+        check("disk_weights", st, &[&o]);
+    } else {
+        let mut o = out(nphase * nwave);
+        st = unsafe {
+            respect_disk_flux_nodes(
+                nlat,
+                nlon,
+                nslice,
+                nodes.as_ptr(),
+                nnode,
+                inodes.as_ptr(),
+                nwave,
+                phase.as_ptr(),
+                nphase,
+                o.as_mut_ptr(),
+            )
+        };
+        check("disk_flux_nodes", st, &[&o]);
+    }
+    check_nonfinite("disk", st, &[&nodes, &phase]);
+});
