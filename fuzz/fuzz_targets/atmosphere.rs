@@ -12,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
     let n = b.len(24);
     let p = b.grid(n);
     let params = b.vec(6);
-    let use_g = b.u8() % 2 == 0;
+    let use_g = b.u8().is_multiple_of(2);
     let g = b.vec(n);
     let gp = if use_g { g.as_ptr() } else { null() };
     let smooth = b.i32();

@@ -13,7 +13,7 @@ fuzz_target!(|data: &[u8]| {
     let itop = b.len(8);
     let scheme = b.i32();
     let grid = b.grid(nl);
-    let tau = if b.u8() % 2 == 0 {
+    let tau = if b.u8().is_multiple_of(2) {
         // a valid-looking cumulative tau per wavelength
         let mut t = vec![0.0; nl * nw];
         for w in 0..nw {
@@ -29,7 +29,7 @@ fuzz_target!(|data: &[u8]| {
     };
     let bb = b.vec(nl * nw);
     let ideep: Vec<i32> = (0..nw).map(|_| b.i32()).collect();
-    let ip = if b.u8() % 2 == 0 {
+    let ip = if b.u8().is_multiple_of(2) {
         ideep.as_ptr()
     } else {
         null()
@@ -39,13 +39,13 @@ fuzz_target!(|data: &[u8]| {
     let order = b.len(70);
     let x = b.f64();
     let dbdt = b.vec(nl * nw);
-    let dp = if b.u8() % 2 == 0 {
+    let dp = if b.u8().is_multiple_of(2) {
         dbdt.as_ptr()
     } else {
         null()
     };
     let g = b.vec(nl.max(1));
-    let ng = if b.u8() % 2 == 0 { 1 } else { nl };
+    let ng = if b.u8().is_multiple_of(2) { 1 } else { nl };
     let mut o = out(nmu.max(1) * nl.max(1) * nw.max(1).max(70) * 2);
     let mut o2 = out(70);
     let mut id = vec![i32::MIN; nw];

@@ -12,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
     let nc = 1 + 2 * order;
     let n = b.len(20);
     let coef = b.vec(nc);
-    let cov = if b.u8() % 2 == 0 {
+    let cov = if b.u8().is_multiple_of(2) {
         // diagonal, often valid
         let mut c = vec![0.0; nc * nc];
         for i in 0..nc {

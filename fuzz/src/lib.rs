@@ -61,7 +61,7 @@ impl Bytes<'_> {
     }
     /// An increasing grid (when the fuzzer says so), else arbitrary values.
     pub fn grid(&mut self, n: usize) -> Vec<f64> {
-        if self.u8() % 4 == 0 {
+        if self.u8().is_multiple_of(4) {
             return self.vec(n);
         }
         let mut x = self.u8() as f64 / 32.0 - 6.0;
