@@ -260,7 +260,8 @@ module respect
     end function respect_disk_flux_nodes
 
     ! Scratch length (doubles) that [`respect_disk_flux`] needs for these sizes
-    ! (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count.
+    ! (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count,
+    ! `SIZE_MAX` if the length overflows.
     function respect_disk_flux_scratch_len(nlat, nlon, nslice, nwave, nphase, nnode) bind(C, &
         name="respect_disk_flux_scratch_len") result(res)
       import :: c_size_t

@@ -171,7 +171,8 @@ respect_status respect_disk_weights(size_t nlat, size_t nlon, size_t nslice, con
 respect_status respect_disk_flux_nodes(size_t nlat, size_t nlon, size_t nslice, const double *nodes, size_t nnode, const double *inodes, size_t nwave, const double *phase, size_t nphase, double *out);
 
 // Scratch length (doubles) that [`respect_disk_flux`] needs for these sizes
-// (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count.
+// (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count,
+// `SIZE_MAX` if the length overflows.
 size_t respect_disk_flux_scratch_len(size_t nlat, size_t nlon, size_t nslice, size_t nwave, size_t nphase, size_t nnode);
 
 // Disk-integrated flux `out[nphase][nwave]` of a planet of `nslice`

@@ -531,6 +531,104 @@ static void matrix_disk_flux_nodes(void) {
   expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
 }
 
+/* respect_disk_flux */
+static const double disk_flux_tau_0[32] = {0.0, 0.0, 1.0, 2.0, 2.0, 4.0, 3.0, 6.0, 0.0, 0.0, 1.0, 2.0, 2.0, 4.0, 3.0, 6.0, 0.0, 0.0, 1.0, 2.0, 2.0, 4.0, 3.0, 6.0, 0.0, 0.0, 1.0, 2.0, 2.0, 4.0, 3.0, 6.0};
+static double disk_flux_tau[32];
+static const double disk_flux_bbody_0[32] = {5.0, 5.1, 5.2, 5.3, 5.4, 5.5, 5.6, 5.7, 5.8, 5.9, 6.0, 6.1, 6.2, 6.3, 6.4, 6.5, 6.6, 6.7, 6.8, 6.9, 7.0, 7.1, 7.2, 7.300000000000001, 7.4, 7.5, 7.6, 7.7, 7.800000000000001, 7.9, 8.0, 8.1};
+static double disk_flux_bbody[32];
+static const int32_t disk_flux_ideep_0[8] = {INT32_C(3), INT32_C(3), INT32_C(3), INT32_C(3), INT32_C(3), INT32_C(3), INT32_C(3), INT32_C(3)};
+static int32_t disk_flux_ideep[8];
+static const double disk_flux_phase_0[2] = {0.3, 0.6};
+static double disk_flux_phase[2];
+static double disk_flux_scratch[52];
+static double disk_flux_out[4];
+static void disk_flux_snap(void) {
+}
+static void disk_flux_reset(void) {
+  memcpy(disk_flux_tau, disk_flux_tau_0, sizeof disk_flux_tau);
+  memcpy(disk_flux_bbody, disk_flux_bbody_0, sizeof disk_flux_bbody);
+  memcpy(disk_flux_ideep, disk_flux_ideep_0, sizeof disk_flux_ideep);
+  memcpy(disk_flux_phase, disk_flux_phase_0, sizeof disk_flux_phase);
+  fill_canary(disk_flux_scratch, 52);
+  fill_canary(disk_flux_out, 4);
+}
+static int disk_flux_untouched(void) {
+  int ok = 1;
+  ok &= untouched(disk_flux_scratch, 52);
+  ok &= untouched(disk_flux_out, 4);
+  return ok;
+}
+static void matrix_disk_flux(void) {
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, NULL, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, NULL, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, NULL, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, NULL, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, NULL), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)0u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)0u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)0u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)0u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)0u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)0u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)0u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_tau[0] = NAN; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_tau[31] = NAN; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_tau[0] = INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_tau[31] = INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_tau[0] = -INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_tau[31] = -INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_bbody[0] = NAN; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_bbody[31] = NAN; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_bbody[0] = INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_bbody[31] = INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_bbody[0] = -INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_bbody[31] = -INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_phase[0] = NAN; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_phase[1] = NAN; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_phase[0] = INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_phase[1] = INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_phase[0] = -INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  disk_flux_reset(); disk_flux_phase[1] = -INFINITY; disk_flux_snap();
+  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+}
+
 /* respect_optical_depth */
 static const double optical_depth_extinction_0[8] = {1.0, 2.0, 1.0, 2.0, 1.0, 2.0, 1.0, 2.0};
 static double optical_depth_extinction[8];
@@ -2543,6 +2641,120 @@ static void matrix_planck_wn_2d(void) {
   expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
 }
 
+/* respect_planck_wn_dt_2d */
+static const double planck_wn_dt_2d_wn_0[2] = {1000.0, 2000.0};
+static double planck_wn_dt_2d_wn[2];
+static const double planck_wn_dt_2d_temp_0[3] = {1000.0, 1500.0, 2000.0};
+static double planck_wn_dt_2d_temp[3];
+static double planck_wn_dt_2d_out[6];
+static void planck_wn_dt_2d_snap(void) {
+}
+static void planck_wn_dt_2d_reset(void) {
+  memcpy(planck_wn_dt_2d_wn, planck_wn_dt_2d_wn_0, sizeof planck_wn_dt_2d_wn);
+  memcpy(planck_wn_dt_2d_temp, planck_wn_dt_2d_temp_0, sizeof planck_wn_dt_2d_temp);
+  fill_canary(planck_wn_dt_2d_out, 6);
+}
+static int planck_wn_dt_2d_untouched(void) {
+  int ok = 1;
+  ok &= untouched(planck_wn_dt_2d_out, 6);
+  return ok;
+}
+static void matrix_planck_wn_dt_2d(void) {
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_OK, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(NULL, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NULL_POINTER, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, NULL, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NULL_POINTER, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)0u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)0u, planck_wn_dt_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[0] = NAN; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[1] = NAN; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[0] = INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[1] = INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[0] = -INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[1] = -INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[0] = NAN; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[2] = NAN; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[0] = INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[2] = INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[0] = -INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[2] = -INFINITY; planck_wn_dt_2d_snap();
+  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+}
+
+/* respect_planck_wl_2d */
+static const double planck_wl_2d_wl_um_0[2] = {1.0, 10.0};
+static double planck_wl_2d_wl_um[2];
+static const double planck_wl_2d_temp_0[3] = {1000.0, 1500.0, 2000.0};
+static double planck_wl_2d_temp[3];
+static double planck_wl_2d_out[6];
+static void planck_wl_2d_snap(void) {
+}
+static void planck_wl_2d_reset(void) {
+  memcpy(planck_wl_2d_wl_um, planck_wl_2d_wl_um_0, sizeof planck_wl_2d_wl_um);
+  memcpy(planck_wl_2d_temp, planck_wl_2d_temp_0, sizeof planck_wl_2d_temp);
+  fill_canary(planck_wl_2d_out, 6);
+}
+static int planck_wl_2d_untouched(void) {
+  int ok = 1;
+  ok &= untouched(planck_wl_2d_out, 6);
+  return ok;
+}
+static void matrix_planck_wl_2d(void) {
+  planck_wl_2d_reset(); planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_OK, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(NULL, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NULL_POINTER, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, NULL, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NULL_POINTER, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)0u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)0u, planck_wl_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_wl_um[0] = NAN; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_wl_um[1] = NAN; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_wl_um[0] = INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_wl_um[1] = INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_wl_um[0] = -INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_wl_um[1] = -INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_temp[0] = NAN; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_temp[2] = NAN; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_temp[0] = INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_temp[2] = INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_temp[0] = -INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  planck_wl_2d_reset(); planck_wl_2d_temp[2] = -INFINITY; planck_wl_2d_snap();
+  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+}
+
 /* respect_expn_array */
 static const double expn_array_x_0[3] = {0.5, 1.0, 2.0};
 static double expn_array_x[3];
@@ -2590,6 +2802,7 @@ int main(void) {
   matrix_tp_isothermal_jacobian();
   matrix_disk_weights();
   matrix_disk_flux_nodes();
+  matrix_disk_flux();
   matrix_optical_depth();
   matrix_optical_depth_pressure();
   matrix_intensity();
@@ -2617,6 +2830,8 @@ int main(void) {
   matrix_montecarlo_map_stevenson2017();
   matrix_montecarlo_map_stevenson2014();
   matrix_planck_wn_2d();
+  matrix_planck_wn_dt_2d();
+  matrix_planck_wl_2d();
   matrix_expn_array();
   return check_report("test_matrix");
 }

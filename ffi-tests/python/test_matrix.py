@@ -130,6 +130,12 @@ S17P, S17S = [2.3e-3, 1.9e-3, -0.02, 2.0e-4, 0.01], [4e-5, 5e-5, 0.002, 3e-5, 0.
 PERIOD = 0.813475
 
 
+TAU4 = TAU * 4
+_sl = lib.respect_disk_flux_scratch_len
+_sl.restype, _sl.argtypes = API["respect_disk_flux_scratch_len"][:2]
+DISK_SCRATCH, DISK_SCRATCH3 = _sl(8, 16, 4, NW, 2, 0), _sl(8, 16, 4, NW, 2, 3)
+
+
 def column(extra_args):
     """The emission column arguments common to intensity/flux kernels."""
     a = dict(tau=I(TAU), bbody=I(BB), nlayers=NL, nwave=NW, ideep=II([3, 3]), itop=0)
@@ -165,6 +171,8 @@ SPECS = {
     "respect_status_message": None,
     "respect_version": None,
     "respect_planck_wn": None,
+    "respect_planck_wn_dt": None,
+    "respect_planck_wl": None,
     "respect_expn": None,
     # --- atmosphere ---
     "respect_tp_guillot": spec(
@@ -218,6 +226,20 @@ SPECS = {
                ("nwave overflows", {"nwave": 2**64 - 1}, ERR_BAD_LENGTH),
                ("phase >= 1", {"phase": I([0.3, 1.5])}, ERR_DOMAIN),
                ("duplicate nodes", {"nodes": I([0.5, 0.5, 0.9])}, ERR_DOMAIN)]),
+    "respect_disk_flux_scratch_len": None,
+    "respect_disk_flux": spec(
+        dict(nlat=8, nlon=16, nslice=4, tau=I(TAU4), bbody=I([5.0 + 0.1 * i for i in range(32)]), nlayers=NL, nwave=NW,
+             ideep=II([3] * 8), itop=0, scheme=1, nnode=0, phase=I([0.3, 0.6]), nphase=2, scratch=O(DISK_SCRATCH),
+             nscratch=DISK_SCRATCH, out=O(4)),
+        optional=["ideep"], zero={"itop": OK, "nnode": OK},
+        cases=[("Gauss nodes", {"nnode": 3, "scratch": O(DISK_SCRATCH3), "nscratch": DISK_SCRATCH3}, OK),
+               ("Gauss nodes, 65", {"nnode": 65, "scratch": O(DISK_SCRATCH3), "nscratch": DISK_SCRATCH3}, ERR_DOMAIN),
+               ("nslice does not divide nlon", {"nslice": 3}, ERR_BAD_LENGTH),
+               ("scratch too small", {"nscratch": DISK_SCRATCH - 1}, ERR_BAD_LENGTH),
+               ("phase >= 1", {"phase": I([0.3, 1.0])}, ERR_DOMAIN),
+               ("scheme unknown", {"scheme": 2}, ERR_BAD_OPTION),
+               ("itop = nlayers", {"itop": NL}, ERR_DOMAIN),
+               ("tau not monotonic", {"tau": I([0, 0, 1, 2, 0.5, 4, 3, 6] * 4)}, ERR_NOT_MONOTONIC)]),
     # --- emission ---
     "respect_optical_depth": spec(
         dict(extinction=I([1, 2] * NL), altitude=I([3, 2, 1, 0]), nlayers=NL, nwave=NW, itop=0, tau_max=2.0,
@@ -337,6 +359,16 @@ SPECS = {
         dict(wn=I([1000.0, 2000.0]), nwave=2, temp=I([1000.0, 1500.0, 2000.0]), nlayers=3, out=O(6)),
         cases=[("temp = 0", {"temp": I([0.0, 1500.0, 2000.0])}, ERR_DOMAIN),
                ("wn < 0", {"wn": I([-1.0, 2000.0])}, ERR_DOMAIN),
+               ("nwave * nlayers overflows", {"nwave": 2**63}, ERR_BAD_LENGTH)]),
+    "respect_planck_wn_dt_2d": spec(
+        dict(wn=I([1000.0, 2000.0]), nwave=2, temp=I([1000.0, 1500.0, 2000.0]), nlayers=3, out=O(6)),
+        cases=[("temp = 0", {"temp": I([0.0, 1500.0, 2000.0])}, ERR_DOMAIN),
+               ("wn < 0", {"wn": I([-1.0, 2000.0])}, ERR_DOMAIN), ("wn = 0", {"wn": I([0.0, 2000.0])}, OK),
+               ("nwave * nlayers overflows", {"nwave": 2**63}, ERR_BAD_LENGTH)]),
+    "respect_planck_wl_2d": spec(
+        dict(wl_um=I([1.0, 10.0]), nwave=2, temp=I([1000.0, 1500.0, 2000.0]), nlayers=3, out=O(6)),
+        cases=[("temp = 0", {"temp": I([0.0, 1500.0, 2000.0])}, ERR_DOMAIN),
+               ("wl = 0", {"wl_um": I([0.0, 10.0])}, ERR_DOMAIN), ("wl < 0", {"wl_um": I([-1.0, 10.0])}, ERR_DOMAIN),
                ("nwave * nlayers overflows", {"nwave": 2**63}, ERR_BAD_LENGTH)]),
     # elementwise like respect_expn: NaN (n < 0, x < 0, NaN x) and inf (E_n(0),
     # n <= 1) are values, not errors
@@ -581,7 +613,7 @@ class TestMatrix(unittest.TestCase):
 
 
 class TestScalars(unittest.TestCase):
-    """The four functions that return a value instead of a status."""
+    """The functions that return a value instead of a status."""
 
     def test_status_message(self):
         f = lib.respect_status_message
@@ -600,12 +632,37 @@ class TestScalars(unittest.TestCase):
         f = lib.respect_planck_wn
         f.restype, f.argtypes = API["respect_planck_wn"][:2]
         self.assertGreater(f(1000.0, 1000.0), 0.0)
+        self.assertEqual(f(0.0, 1000.0), 0.0)
         for wn, t in [(NAN, 1000.0), (1000.0, NAN), (-1.0, 1000.0), (1000.0, 0.0), (1000.0, -1.0), (1000.0, -INF)]:
             self.assertTrue(math.isnan(f(wn, t)), (wn, t))
         for wn in SWEEP + [INF]:
             for t in SWEEP + [INF]:
                 v = f(wn, t)
                 self.assertTrue(math.isnan(v) or v >= 0.0, (wn, t, v))
+
+    def test_planck_wn_dt_and_wl(self):
+        for name in ("respect_planck_wn_dt", "respect_planck_wl"):
+            f = getattr(lib, name)
+            f.restype, f.argtypes = API[name][:2]
+            self.assertGreater(f(1000.0 if name.endswith("dt") else 10.0, 1000.0), 0.0)
+            for x, t in [(NAN, 1000.0), (1000.0, NAN), (-1.0, 1000.0), (1000.0, 0.0), (1000.0, -1.0), (1000.0, -INF)]:
+                self.assertTrue(math.isnan(f(x, t)), (name, x, t))
+            for x in SWEEP + [INF]:
+                for t in SWEEP + [INF]:
+                    v = f(x, t)
+                    self.assertTrue(math.isnan(v) or v >= 0.0, (name, x, t, v))
+        self.assertTrue(math.isnan(lib.respect_planck_wl(0.0, 1000.0)))
+
+    def test_disk_flux_scratch_len(self):
+        f = lib.respect_disk_flux_scratch_len
+        self.assertGreater(f(8, 16, 4, 2, 2, 0), 0)
+        self.assertEqual(f(8, 16, 3, 2, 2, 0), 0)  # nslice does not divide nlon
+        self.assertEqual(f(0, 16, 4, 2, 2, 0), 0)
+        for v in (2**32, 2**63, 2**64 - 1):
+            for i in range(6):
+                args = [8, 16, 4, 2, 2, 3]
+                args[i] = v
+                f(*args)  # no crash, no hang (overflow saturates or gives 0)
 
     def test_expn(self):
         f = lib.respect_expn

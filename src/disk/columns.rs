@@ -113,7 +113,8 @@ impl SliceIntensity for ColumnSlices<'_> {
     }
 }
 
-/// Scratch length (doubles) of [`disk_flux_columns`].
+/// Scratch length (doubles) of [`disk_flux_columns`] (`usize::MAX` if it
+/// overflows: no buffer is that long).
 ///
 /// ```
 /// use respect::{disk_flux_columns_scratch_len, DiskMode, PAPER_GRID};
@@ -128,7 +129,7 @@ pub fn disk_flux_columns_scratch_len(
 ) -> usize {
     match mode {
         DiskMode::Exact => disk_flux_exact_scratch_len(grid, nslice, nwave, nphase),
-        DiskMode::Nodes(n) => nslice * n * nwave,
+        DiskMode::Nodes(n) => nslice.saturating_mul(n).saturating_mul(nwave),
     }
 }
 
@@ -167,7 +168,9 @@ pub fn disk_flux_columns(
             }
             grid.cells_per_slice(slices.nslice)?;
             let nw = slices.nwave;
-            if scratch.len() != slices.nslice * n * nw || out.len() != phase.len() * nw {
+            if Some(scratch.len()) != slices.nslice.checked_mul(n).and_then(|x| x.checked_mul(nw))
+                || Some(out.len()) != phase.len().checked_mul(nw)
+            {
                 return Err(Error::BadLength);
             }
             let (mut nodes, mut w) = ([0.0; MAX_GAUSS_ORDER], [0.0; MAX_GAUSS_ORDER]);

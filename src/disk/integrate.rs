@@ -87,9 +87,13 @@ pub fn disk_flux_exact_scratch_len(
     nwave: usize,
     nphase: usize,
 ) -> usize {
+    // saturating: a length that overflows can never be a real buffer, so
+    // the kernels then report BadLength instead of panicking or wrapping
     let per = grid.nlon / nslice.max(1);
-    let cells = per * grid.half_rows();
-    cells * (nwave + 1) + nphase * nwave
+    let cells = per.saturating_mul(grid.half_rows());
+    cells
+        .saturating_mul(nwave.saturating_add(1))
+        .saturating_add(nphase.saturating_mul(nwave))
 }
 
 /// Exact disk integration: `out[p * nwave + w] = Σ_cells I_s(μ) μ ΔA` at each

@@ -66,7 +66,8 @@ pub unsafe extern "C" fn respect_disk_flux_nodes(
 }
 
 /// Scratch length (doubles) that [`respect_disk_flux`] needs for these sizes
-/// (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count.
+/// (`nnode` = 0 for the exact mode). 0 for an invalid grid/slice count,
+/// `SIZE_MAX` if the length overflows.
 #[no_mangle]
 pub extern "C" fn respect_disk_flux_scratch_len(
     nlat: usize,

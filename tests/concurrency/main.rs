@@ -77,6 +77,12 @@ const KERNELS: &[(&str, usize, Body)] = &[
     ("montecarlo_map_stevenson2014", 6, |e, o| { let (m, r) = o.split_at_mut(2); let (s, _) = r.split_at_mut(2); unsafe { respect_montecarlo_map_stevenson2014([4e-4, 2e-4 + e * 1e-3, 0.0].as_ptr(), [1e-5, 1e-5, 3.0].as_ptr(), 1, 0.813475, PHI.as_ptr(), 2, 200, 5, null(), 0, null_mut(), 0, m.as_mut_ptr(), s.as_mut_ptr(), null_mut()) } }),
     ("planck_wn_2d", 6, |e, o| unsafe { respect_planck_wn_2d([1000.0, 2000.0 + e].as_ptr(), 2, [1000.0, 1500.0, 2000.0 + e].as_ptr(), 3, o.as_mut_ptr()) }),
     ("expn_array", 3, |e, o| unsafe { respect_expn_array(1 + (e * 100.0) as i32 % 3, [0.5 + e, 1.0, 2.0].as_ptr(), 3, o.as_mut_ptr()) }),
+    ("planck_wn_dt_2d", 6, |e, o| unsafe { respect_planck_wn_dt_2d([1000.0, 2000.0 + e].as_ptr(), 2, [1000.0, 1500.0, 2000.0 + e].as_ptr(), 3, o.as_mut_ptr()) }),
+    ("planck_wl_2d", 6, |e, o| unsafe { respect_planck_wl_2d([1.0, 10.0 + e].as_ptr(), 2, [1000.0, 1500.0 + e, 2000.0].as_ptr(), 3, o.as_mut_ptr()) }),
+    ("planck_wn_dt", 1, |e, o| { o[0] = respect_planck_wn_dt(1000.0 + e, 1500.0); RESPECT_OK }),
+    ("planck_wl", 1, |e, o| { o[0] = respect_planck_wl(2.0 + e, 1500.0); RESPECT_OK }),
+    ("disk_flux_scratch_len", 1, |e, o| { o[0] = respect_disk_flux_scratch_len(8, 16, 4, 2 + (e * 100.0) as usize, 2, 0) as f64; RESPECT_OK }),
+    ("disk_flux", 4, |e, o| { let t: Vec<f64> = (0..4).flat_map(|_| scaled(TAU, e)).collect(); let b: Vec<f64> = (0..32).map(|i| 5.0 + e * i as f64).collect(); let n = respect_disk_flux_scratch_len(8, 16, 4, 2, 2, 3); let mut scratch = vec![0.0; n]; unsafe { respect_disk_flux(8, 16, 4, t.as_ptr(), b.as_ptr(), 4, 2, null(), 0, 1, 3, [0.3 + e, 0.6].as_ptr(), 2, scratch.as_mut_ptr(), n, o.as_mut_ptr()) } }),
     ("planck_wn", 1, |e, o| { o[0] = respect_planck_wn(1000.0 + e, 1500.0); RESPECT_OK }),
     ("expn", 1, |e, o| { o[0] = respect_expn(2, 0.5 + e); RESPECT_OK }),
 ];

@@ -192,3 +192,19 @@ fn map_minimum_with_huge_coefficients_returns() {
     let small = respect::map_minimum(&[1.0, 1.0, 0.0, 0.0, 0.0], 2).unwrap();
     assert!((jmin / 1e306 - small.1).abs() < 1e-12 && (phi - small.0).abs() < 1e-9);
 }
+
+/// Regression (bad-input matrix): the scratch length of the column disk
+/// integration overflowed (a panic in debug builds, an abort at the C
+/// boundary, a wrapped length in release); it now saturates.
+#[test]
+fn disk_scratch_len_saturates() {
+    let grid = respect::DiskGrid::new(8, 16).unwrap();
+    for n in [usize::MAX, usize::MAX / 2] {
+        for mode in [respect::DiskMode::Exact, respect::DiskMode::Nodes(3)] {
+            assert_eq!(
+                respect::disk_flux_columns_scratch_len(&grid, 4, n, n, mode),
+                usize::MAX
+            );
+        }
+    }
+}
