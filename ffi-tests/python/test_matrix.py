@@ -653,6 +653,27 @@ class TestScalars(unittest.TestCase):
                     self.assertTrue(math.isnan(v) or v >= 0.0, (name, x, t, v))
         self.assertTrue(math.isnan(lib.respect_planck_wl(0.0, 1000.0)))
 
+    def test_planck_valid_arguments_never_nan(self):
+        """Regression: subnormal / huge wavenumbers or wavelengths gave NaN
+        (0/0, inf/inf) for valid arguments, and the 2-D entry points then
+        returned OK with NaN elements."""
+        vals = [5e-324, 1e-310, 1e-300, 1e-60, 1e-3, 1.0, 1e3, 1e60, 1e200, 1e308]
+        for name in ("respect_planck_wn", "respect_planck_wn_dt", "respect_planck_wl"):
+            f = getattr(lib, name)
+            f.restype, f.argtypes = API[name][:2]
+            for x in vals + [INF]:
+                for t in vals:
+                    v = f(x, t)
+                    self.assertFalse(math.isnan(v), (name, x, t))
+                    self.assertGreaterEqual(v, 0.0, (name, x, t))
+        for name in ("respect_planck_wn_2d", "respect_planck_wn_dt_2d", "respect_planck_wl_2d"):
+            f = getattr(lib, name)
+            f.restype, f.argtypes = API[name][:2]
+            xs, ts = (ctypes.c_double * len(vals))(*vals), (ctypes.c_double * len(vals))(*vals)
+            out = (ctypes.c_double * (len(vals) ** 2))()
+            self.assertEqual(f(xs, len(vals), ts, len(vals), out), OK)
+            self.assertFalse(any(math.isnan(v) for v in out), name)
+
     def test_disk_flux_scratch_len(self):
         f = lib.respect_disk_flux_scratch_len
         self.assertGreater(f(8, 16, 4, 2, 2, 0), 0)

@@ -87,5 +87,10 @@ fuzz_target!(|data: &[u8]| {
         };
         check("disk_flux_nodes", st, &[&o]);
     }
-    check_nonfinite("disk", st, &[&nodes, &phase]);
+    if which == 2 {
+        // respect_disk_flux has no node array (Gauss nodes from nnode)
+        check_nonfinite("disk_flux", st, &[&phase]);
+    } else {
+        check_nonfinite("disk", st, &[&nodes, &phase]);
+    }
 });

@@ -54,7 +54,7 @@ fuzz_target!(|data: &[u8]| {
             if st == respect_status::RESPECT_OK {
                 assert!(
                     o.iter().all(|v| v.is_finite() && *v >= 0.0),
-                    "planck_wn_2d: {o:?}"
+                    "planck 2-D (case {k}): wn {wn:?} t {t:?} -> {o:?}"
                 );
             }
         }

@@ -165,6 +165,10 @@ fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
 /// assert!(respect::planck_wn(1000.0, 0.0).is_nan());
 /// ```
 pub fn planck_wn(wn: f64, temp: f64) -> f64 {
+    limit_if_nan(planck_wn_direct(wn, temp), wn, temp, false)
+}
+
+fn planck_wn_direct(wn: f64, temp: f64) -> f64 {
     if wn.is_nan() || temp.is_nan() || temp <= 0.0 || wn < 0.0 {
         return f64::NAN;
     }
@@ -211,6 +215,10 @@ fn planck_wn_huge(wn: f64, c: Dd, _temp: f64) -> f64 {
 /// assert!((respect::planck_wn_dt(wn, t) / fd - 1.0).abs() < 1e-8);
 /// ```
 pub fn planck_wn_dt(wn: f64, temp: f64) -> f64 {
+    limit_if_nan(planck_wn_dt_direct(wn, temp), wn, temp, true)
+}
+
+fn planck_wn_dt_direct(wn: f64, temp: f64) -> f64 {
     if wn.is_nan() || temp.is_nan() || temp <= 0.0 || wn < 0.0 {
         return f64::NAN;
     }
@@ -265,6 +273,19 @@ fn dt_quot(num: f64, x_hi: f64, x_lo: f64, temp: f64) -> f64 {
 /// assert!((bl / via_wn - 1.0).abs() < 1e-14);
 /// ```
 pub fn planck_wl(wl_um: f64, temp: f64) -> f64 {
+    let v = planck_wl_direct(wl_um, temp);
+    if v.is_nan() && wl_um > 0.0 && temp > 0.0 && temp < f64::INFINITY {
+        // λ → 0 (wn = +inf): 0; λ → ∞: Rayleigh–Jeans through B_λ = B_wn wn² 1e-4
+        let wn = 1e4 / wl_um;
+        if wn == f64::INFINITY {
+            return 0.0;
+        }
+        return limit_if_nan(f64::NAN, wn, temp, false) * (wn * 1e-2) * (wn * 1e-2);
+    }
+    v
+}
+
+fn planck_wl_direct(wl_um: f64, temp: f64) -> f64 {
     if wl_um.is_nan() || temp.is_nan() || temp <= 0.0 || wl_um <= 0.0 {
         return f64::NAN;
     }
@@ -355,7 +376,46 @@ pub fn planck_wn_2d(wn: &[f64], temp: &[f64], out: &mut [f64]) -> crate::Result<
             *o = planck_one(*o, w, dd_over(C2, t0));
         }
     }
+    fix_nan_rows(wn, temp, out, planck_wn);
     Ok(())
+}
+
+/// The limit that a direct evaluation missed when it gave NaN for valid
+/// arguments (0/0 or ∞/∞ at the extremes of x = c₂ wn / T, e.g. a subnormal
+/// wavenumber): Rayleigh–Jeans for x < 1 (B = c₁/c₂ wn² T, dB/dT = c₁/c₂ wn²),
+/// else 0. Found by the bad-input matrix / fuzzing (issue 8).
+fn limit_if_nan(v: f64, wn: f64, temp: f64, dt: bool) -> f64 {
+    if !v.is_nan()
+        || wn.is_nan()
+        || wn < 0.0
+        || temp.is_nan()
+        || temp <= 0.0
+        || temp == f64::INFINITY
+    {
+        return v;
+    }
+    if C2.hi * (wn / temp) < 1.0 {
+        let r = C1.hi / C2.hi * wn * wn;
+        if dt {
+            r
+        } else {
+            r * temp
+        }
+    } else {
+        0.0
+    }
+}
+
+/// Replaces the NaN elements of a 2-D evaluation (valid arguments only) by
+/// the scalar function, which takes the limits.
+fn fix_nan_rows(wn: &[f64], temp: &[f64], out: &mut [f64], f: fn(f64, f64) -> f64) {
+    for (row, &t) in out.chunks_exact_mut(wn.len()).zip(temp) {
+        for (o, &w) in row.iter_mut().zip(wn) {
+            if o.is_nan() {
+                *o = f(w, t);
+            }
+        }
+    }
 }
 
 #[inline(always)]

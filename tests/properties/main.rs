@@ -208,3 +208,30 @@ fn disk_scratch_len_saturates() {
         }
     }
 }
+
+/// Regression (fuzzing): valid arguments at the extremes (subnormal or huge
+/// wavenumber / wavelength) gave NaN (0/0, ∞/∞); now the limits
+/// (Rayleigh–Jeans, or 0).
+#[test]
+fn planck_limits_are_not_nan() {
+    let vals = [
+        5e-324, 1e-310, 1e-300, 1e-60, 1e-3, 1.0, 1e3, 1e60, 1e200, 1e308,
+    ];
+    for &x in &vals {
+        for &t in &vals {
+            for v in [
+                respect::planck_wn(x, t),
+                respect::planck_wn_dt(x, t),
+                respect::planck_wl(x, t),
+            ] {
+                assert!(v >= 0.0, "({x}, {t}) -> {v}");
+            }
+        }
+    }
+    assert_eq!(respect::planck_wl(5e-324, 1000.0), 0.0);
+    let mut out = [0.0; 100];
+    respect::planck_wn_2d(&vals, &vals, &mut out).unwrap();
+    assert!(out.iter().all(|v| *v >= 0.0));
+    respect::planck_wl_2d(&vals, &vals, &mut out).unwrap();
+    assert!(out.iter().all(|v| *v >= 0.0));
+}
