@@ -97,41 +97,67 @@ def gen_entry(name, sp):
     lines.append("  return ok;")
     lines.append("}")
 
-    def call(over=None, null=None):
-        parts = []
-        for n, t in zip(names, types):
-            if n == null:
-                parts.append("NULL")
-            elif over and n in over:
-                parts.append(scalar_lit(over[n], t, n))
-            elif isinstance(a[n], M.Arg):
-                parts.append(f"{pre}_{n}")
-            else:
-                parts.append(scalar_lit(a[n], t, n))
-        return f"{name}({', '.join(parts)})"
+    # one call function: the k-th pointer NULL when nul == k, the k-th size_t
+    # zero when zero == k, the k-th double scalar = v when sc == k
+    parts, ip, iz, isc = [], 0, 0, 0
+    zero_want, sc_names = [], []
+    for n, t in zip(names, types):
+        if isinstance(a[n], M.Arg):
+            parts.append(f"nul == {ip} ? NULL : {pre}_{n}")
+            ip += 1
+        elif t is ctypes.c_size_t and n not in M.NOT_LENGTH:
+            parts.append(f"zero == {iz} ? (size_t)0 : {scalar_lit(a[n], t, n)}")
+            w = sp["zero"].get(n, M.ERR_BAD_LENGTH)
+            zero_want.append(-1 if w is None else w)
+            iz += 1
+        elif t is ctypes.c_double:
+            parts.append(f"sc == {isc} ? v : {scalar_lit(a[n], t, n)}")
+            sc_names.append(n)
+            isc += 1
+        else:
+            parts.append(scalar_lit(a[n], t, n))
+    lines.append(f"static respect_status {pre}_call(int nul, int zero, int sc, double v) {{")
+    lines.append("  (void)nul; (void)zero; (void)sc; (void)v;")
+    lines.append(f"  return {name}({', '.join(parts)});")
+    lines.append("}")
 
-    body = [f"static void matrix_{pre}(void) {{"]
+    body = [f"static void matrix_{pre}(void) {{", "  int k, j;", "  (void)k; (void)j;"]
 
-    def case(expr, want, setup=""):
-        body.append(f"  {pre}_reset();{setup} {pre}_snap();")
-        body.append(f"  expect({expr}, {STATUS[want]}, {pre}_untouched(), \"{name}\", __LINE__);")
+    def run(args, want, setup=""):
+        body.append(f"    {pre}_reset();{setup} {pre}_snap();")
+        body.append(f"    expect({pre}_call({args}), {want}, {pre}_untouched(), \"{name}\", __LINE__);")
 
-    case(call(), M.OK)
+    body.append("  {")
+    run("-1, -1, -1, 0.0", "RESPECT_OK")
+    body.append("  }")
+    if ptrs:
+        nw = [sp["optional"].get(n, M.ERR_NULL_POINTER) for n, _ in ptrs]
+        body.append(f"  {{ static const int want[] = {{{', '.join(map(str, nw))}}};")
+        body.append(f"    for (k = 0; k < {len(ptrs)}; k++) {{")
+        run("k, -1, -1, 0.0", "(respect_status)want[k]")
+        body.append("  } }")
+    if zero_want:
+        body.append(f"  {{ static const int want[] = {{{', '.join(map(str, zero_want))}}};")
+        body.append(f"    for (k = 0; k < {len(zero_want)}; k++) {{ if (want[k] < 0) continue;")
+        run("-1, k, -1, 0.0", "(respect_status)want[k]")
+        body.append("  } }")
+    vals = (M.NAN, M.INF, -M.INF)
+    if sc_names:
+        ws = [[M.TestMatrix.nonfinite_want(None, sp, n, v) for v in vals] for n in sc_names]
+        body.append(f"  {{ static const int want[{len(ws)}][3] = {{{', '.join('{' + ', '.join(map(str, w)) + '}' for w in ws)}}};")
+        body.append("    for (k = 0; k < %d; k++) for (j = 0; j < 3; j++) {" % len(ws))
+        run("-1, -1, k, NF[j]", "(respect_status)want[k][j]")
+        body.append("  } }")
     for n, _ in ptrs:
-        case(call(null=n), sp["optional"].get(n, M.ERR_NULL_POINTER))
-    for n, t in zip(names, types):
-        if t is ctypes.c_size_t and n not in M.NOT_LENGTH:
-            want = sp["zero"].get(n, M.ERR_BAD_LENGTH)
-            if want is not None:
-                case(call({n: 0}), want)
-    for n, t in zip(names, types):
-        for v in (M.NAN, M.INF, -M.INF):
-            want = M.TestMatrix.nonfinite_want(None, sp, n, v)
-            if t is ctypes.c_double:
-                case(call({n: v}), want)
-            elif isinstance(a[n], M.Arg) and a[n].kind != "out" and a[n].ctype is ctypes.c_double:
-                for pos in sorted({0, len(a[n].values) - 1}):
-                    case(call(), want, f" {pre}_{n}[{pos}] = {lit(v, ctypes.c_double)};")
+        arg = a[n]
+        if arg.kind == "out" or arg.ctype is not ctypes.c_double:
+            continue
+        w = [M.TestMatrix.nonfinite_want(None, sp, n, v) for v in vals]
+        pos = sorted({0, len(arg.values) - 1})
+        body.append(f"  {{ static const int want[3] = {{{', '.join(map(str, w))}}}; static const size_t pos[] = {{{', '.join(str(x) for x in pos)}}};")
+        body.append(f"    for (k = 0; k < {len(pos)}; k++) for (j = 0; j < 3; j++) {{")
+        run("-1, -1, -1, 0.0", "(respect_status)want[j]", f" {pre}_{n}[pos[k]] = NF[j];")
+        body.append("  } }")
     body.append("}")
     return lines + body
 
@@ -158,6 +184,8 @@ def generate():
         "    fprintf(stderr, \"test_matrix.c:%d: %s: output written on error %d\\n\", line, fn, (int)got);",
         "  }",
         "}",
+        "",
+        "static const double NF[3] = {NAN, INFINITY, -INFINITY};",
         "",
     ]
     mains = []

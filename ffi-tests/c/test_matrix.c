@@ -19,6 +19,8 @@ static void expect(respect_status got, respect_status want, int untouched_now, c
   }
 }
 
+static const double NF[3] = {NAN, INFINITY, -INFINITY};
+
 /* respect_tp_guillot */
 static const double tp_guillot_pressure_0[5] = {0.0001, 0.001, 0.01, 0.1, 1.0};
 static double tp_guillot_pressure[5];
@@ -40,55 +42,42 @@ static int tp_guillot_untouched(void) {
   ok &= untouched(tp_guillot_temp_out, 5);
   return ok;
 }
+static respect_status tp_guillot_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_tp_guillot(nul == 0 ? NULL : tp_guillot_pressure, zero == 0 ? (size_t)0 : (size_t)5u, nul == 1 ? NULL : tp_guillot_params, nul == 2 ? NULL : tp_guillot_gravity, nul == 3 ? NULL : tp_guillot_temp_out);
+}
 static void matrix_tp_guillot(void) {
-  tp_guillot_reset(); tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_OK, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_snap();
-  expect(respect_tp_guillot(NULL, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NULL_POINTER, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, NULL, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NULL_POINTER, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, NULL, tp_guillot_temp_out), RESPECT_OK, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, NULL), RESPECT_ERR_NULL_POINTER, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)0u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_BAD_LENGTH, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_pressure[0] = NAN; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_pressure[4] = NAN; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_pressure[0] = INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_pressure[4] = INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_pressure[0] = -INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_pressure[4] = -INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_params[0] = NAN; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_params[5] = NAN; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_params[0] = INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_params[5] = INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_params[0] = -INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_params[5] = -INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_gravity[0] = NAN; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_gravity[4] = NAN; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_gravity[0] = INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_gravity[4] = INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_gravity[0] = -INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
-  tp_guillot_reset(); tp_guillot_gravity[4] = -INFINITY; tp_guillot_snap();
-  expect(respect_tp_guillot(tp_guillot_pressure, (size_t)5u, tp_guillot_params, tp_guillot_gravity, tp_guillot_temp_out), RESPECT_ERR_NON_FINITE, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    tp_guillot_reset(); tp_guillot_snap();
+    expect(tp_guillot_call(-1, -1, -1, 0.0), RESPECT_OK, tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1};
+    for (k = 0; k < 4; k++) {
+    tp_guillot_reset(); tp_guillot_snap();
+    expect(tp_guillot_call(k, -1, -1, 0.0), (respect_status)want[k], tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    tp_guillot_reset(); tp_guillot_snap();
+    expect(tp_guillot_call(-1, k, -1, 0.0), (respect_status)want[k], tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_guillot_reset(); tp_guillot_pressure[pos[k]] = NF[j]; tp_guillot_snap();
+    expect(tp_guillot_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 5};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_guillot_reset(); tp_guillot_params[pos[k]] = NF[j]; tp_guillot_snap();
+    expect(tp_guillot_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_guillot_reset(); tp_guillot_gravity[pos[k]] = NF[j]; tp_guillot_snap();
+    expect(tp_guillot_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_guillot_untouched(), "respect_tp_guillot", __LINE__);
+  } }
 }
 
 /* respect_tp_guillot_jacobian */
@@ -115,57 +104,42 @@ static int tp_guillot_jacobian_untouched(void) {
   ok &= untouched(tp_guillot_jacobian_jac, 30);
   return ok;
 }
+static respect_status tp_guillot_jacobian_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_tp_guillot_jacobian(nul == 0 ? NULL : tp_guillot_jacobian_pressure, zero == 0 ? (size_t)0 : (size_t)5u, nul == 1 ? NULL : tp_guillot_jacobian_params, nul == 2 ? NULL : tp_guillot_jacobian_gravity, nul == 3 ? NULL : tp_guillot_jacobian_temp_out, nul == 4 ? NULL : tp_guillot_jacobian_jac);
+}
 static void matrix_tp_guillot_jacobian(void) {
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_OK, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(NULL, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NULL_POINTER, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, NULL, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NULL_POINTER, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, NULL, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_OK, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, NULL, tp_guillot_jacobian_jac), RESPECT_OK, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, NULL), RESPECT_ERR_NULL_POINTER, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)0u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_BAD_LENGTH, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[0] = NAN; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[4] = NAN; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[0] = INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[4] = INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[0] = -INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[4] = -INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[0] = NAN; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[5] = NAN; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[0] = INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[5] = INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[0] = -INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[5] = -INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[0] = NAN; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[4] = NAN; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[0] = INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[4] = INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[0] = -INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
-  tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[4] = -INFINITY; tp_guillot_jacobian_snap();
-  expect(respect_tp_guillot_jacobian(tp_guillot_jacobian_pressure, (size_t)5u, tp_guillot_jacobian_params, tp_guillot_jacobian_gravity, tp_guillot_jacobian_temp_out, tp_guillot_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
+    expect(tp_guillot_jacobian_call(-1, -1, -1, 0.0), RESPECT_OK, tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 0, 1};
+    for (k = 0; k < 5; k++) {
+    tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
+    expect(tp_guillot_jacobian_call(k, -1, -1, 0.0), (respect_status)want[k], tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    tp_guillot_jacobian_reset(); tp_guillot_jacobian_snap();
+    expect(tp_guillot_jacobian_call(-1, k, -1, 0.0), (respect_status)want[k], tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_guillot_jacobian_reset(); tp_guillot_jacobian_pressure[pos[k]] = NF[j]; tp_guillot_jacobian_snap();
+    expect(tp_guillot_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 5};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_guillot_jacobian_reset(); tp_guillot_jacobian_params[pos[k]] = NF[j]; tp_guillot_jacobian_snap();
+    expect(tp_guillot_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_guillot_jacobian_reset(); tp_guillot_jacobian_gravity[pos[k]] = NF[j]; tp_guillot_jacobian_snap();
+    expect(tp_guillot_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_guillot_jacobian_untouched(), "respect_tp_guillot_jacobian", __LINE__);
+  } }
 }
 
 /* respect_tp_madhu */
@@ -186,41 +160,37 @@ static int tp_madhu_untouched(void) {
   ok &= untouched(tp_madhu_temp_out, 5);
   return ok;
 }
+static respect_status tp_madhu_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_tp_madhu(nul == 0 ? NULL : tp_madhu_pressure, zero == 0 ? (size_t)0 : (size_t)5u, nul == 1 ? NULL : tp_madhu_params, INT32_C(1), nul == 2 ? NULL : tp_madhu_temp_out);
+}
 static void matrix_tp_madhu(void) {
-  tp_madhu_reset(); tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_OK, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_snap();
-  expect(respect_tp_madhu(NULL, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NULL_POINTER, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, NULL, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NULL_POINTER, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), NULL), RESPECT_ERR_NULL_POINTER, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)0u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_BAD_LENGTH, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_pressure[0] = NAN; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_pressure[4] = NAN; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_pressure[0] = INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_pressure[4] = INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_pressure[0] = -INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_pressure[4] = -INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_params[0] = NAN; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_params[5] = NAN; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_params[0] = INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_params[5] = INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_params[0] = -INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
-  tp_madhu_reset(); tp_madhu_params[5] = -INFINITY; tp_madhu_snap();
-  expect(respect_tp_madhu(tp_madhu_pressure, (size_t)5u, tp_madhu_params, INT32_C(1), tp_madhu_temp_out), RESPECT_ERR_NON_FINITE, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    tp_madhu_reset(); tp_madhu_snap();
+    expect(tp_madhu_call(-1, -1, -1, 0.0), RESPECT_OK, tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    tp_madhu_reset(); tp_madhu_snap();
+    expect(tp_madhu_call(k, -1, -1, 0.0), (respect_status)want[k], tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    tp_madhu_reset(); tp_madhu_snap();
+    expect(tp_madhu_call(-1, k, -1, 0.0), (respect_status)want[k], tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_madhu_reset(); tp_madhu_pressure[pos[k]] = NF[j]; tp_madhu_snap();
+    expect(tp_madhu_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 5};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_madhu_reset(); tp_madhu_params[pos[k]] = NF[j]; tp_madhu_snap();
+    expect(tp_madhu_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_madhu_untouched(), "respect_tp_madhu", __LINE__);
+  } }
 }
 
 /* respect_tp_madhu_jacobian */
@@ -244,43 +214,37 @@ static int tp_madhu_jacobian_untouched(void) {
   ok &= untouched(tp_madhu_jacobian_jac, 30);
   return ok;
 }
+static respect_status tp_madhu_jacobian_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_tp_madhu_jacobian(nul == 0 ? NULL : tp_madhu_jacobian_pressure, zero == 0 ? (size_t)0 : (size_t)5u, nul == 1 ? NULL : tp_madhu_jacobian_params, INT32_C(1), nul == 2 ? NULL : tp_madhu_jacobian_temp_out, nul == 3 ? NULL : tp_madhu_jacobian_jac);
+}
 static void matrix_tp_madhu_jacobian(void) {
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_OK, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(NULL, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NULL_POINTER, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, NULL, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NULL_POINTER, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), NULL, tp_madhu_jacobian_jac), RESPECT_OK, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, NULL), RESPECT_ERR_NULL_POINTER, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)0u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_BAD_LENGTH, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[0] = NAN; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[4] = NAN; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[0] = INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[4] = INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[0] = -INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[4] = -INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[0] = NAN; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[5] = NAN; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[0] = INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[5] = INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[0] = -INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
-  tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[5] = -INFINITY; tp_madhu_jacobian_snap();
-  expect(respect_tp_madhu_jacobian(tp_madhu_jacobian_pressure, (size_t)5u, tp_madhu_jacobian_params, INT32_C(1), tp_madhu_jacobian_temp_out, tp_madhu_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
+    expect(tp_madhu_jacobian_call(-1, -1, -1, 0.0), RESPECT_OK, tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1};
+    for (k = 0; k < 4; k++) {
+    tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
+    expect(tp_madhu_jacobian_call(k, -1, -1, 0.0), (respect_status)want[k], tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    tp_madhu_jacobian_reset(); tp_madhu_jacobian_snap();
+    expect(tp_madhu_jacobian_call(-1, k, -1, 0.0), (respect_status)want[k], tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_madhu_jacobian_reset(); tp_madhu_jacobian_pressure[pos[k]] = NF[j]; tp_madhu_jacobian_snap();
+    expect(tp_madhu_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 5};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_madhu_jacobian_reset(); tp_madhu_jacobian_params[pos[k]] = NF[j]; tp_madhu_jacobian_snap();
+    expect(tp_madhu_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_madhu_jacobian_untouched(), "respect_tp_madhu_jacobian", __LINE__);
+  } }
 }
 
 /* respect_tp_isothermal */
@@ -301,35 +265,37 @@ static int tp_isothermal_untouched(void) {
   ok &= untouched(tp_isothermal_temp_out, 5);
   return ok;
 }
+static respect_status tp_isothermal_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_tp_isothermal(nul == 0 ? NULL : tp_isothermal_pressure, zero == 0 ? (size_t)0 : (size_t)5u, nul == 1 ? NULL : tp_isothermal_params, nul == 2 ? NULL : tp_isothermal_temp_out);
+}
 static void matrix_tp_isothermal(void) {
-  tp_isothermal_reset(); tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_OK, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_snap();
-  expect(respect_tp_isothermal(NULL, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NULL_POINTER, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, NULL, tp_isothermal_temp_out), RESPECT_ERR_NULL_POINTER, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, NULL), RESPECT_ERR_NULL_POINTER, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)0u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_BAD_LENGTH, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_pressure[0] = NAN; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_pressure[4] = NAN; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_pressure[0] = INFINITY; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_pressure[4] = INFINITY; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_pressure[0] = -INFINITY; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_pressure[4] = -INFINITY; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_params[0] = NAN; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_params[0] = INFINITY; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
-  tp_isothermal_reset(); tp_isothermal_params[0] = -INFINITY; tp_isothermal_snap();
-  expect(respect_tp_isothermal(tp_isothermal_pressure, (size_t)5u, tp_isothermal_params, tp_isothermal_temp_out), RESPECT_ERR_NON_FINITE, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    tp_isothermal_reset(); tp_isothermal_snap();
+    expect(tp_isothermal_call(-1, -1, -1, 0.0), RESPECT_OK, tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    tp_isothermal_reset(); tp_isothermal_snap();
+    expect(tp_isothermal_call(k, -1, -1, 0.0), (respect_status)want[k], tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    tp_isothermal_reset(); tp_isothermal_snap();
+    expect(tp_isothermal_call(-1, k, -1, 0.0), (respect_status)want[k], tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_isothermal_reset(); tp_isothermal_pressure[pos[k]] = NF[j]; tp_isothermal_snap();
+    expect(tp_isothermal_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    tp_isothermal_reset(); tp_isothermal_params[pos[k]] = NF[j]; tp_isothermal_snap();
+    expect(tp_isothermal_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_isothermal_untouched(), "respect_tp_isothermal", __LINE__);
+  } }
 }
 
 /* respect_tp_isothermal_jacobian */
@@ -353,37 +319,37 @@ static int tp_isothermal_jacobian_untouched(void) {
   ok &= untouched(tp_isothermal_jacobian_jac, 5);
   return ok;
 }
+static respect_status tp_isothermal_jacobian_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_tp_isothermal_jacobian(nul == 0 ? NULL : tp_isothermal_jacobian_pressure, zero == 0 ? (size_t)0 : (size_t)5u, nul == 1 ? NULL : tp_isothermal_jacobian_params, nul == 2 ? NULL : tp_isothermal_jacobian_temp_out, nul == 3 ? NULL : tp_isothermal_jacobian_jac);
+}
 static void matrix_tp_isothermal_jacobian(void) {
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_OK, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(NULL, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NULL_POINTER, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, NULL, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NULL_POINTER, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, NULL, tp_isothermal_jacobian_jac), RESPECT_OK, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, NULL), RESPECT_ERR_NULL_POINTER, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)0u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_BAD_LENGTH, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[0] = NAN; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[4] = NAN; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[0] = INFINITY; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[4] = INFINITY; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[0] = -INFINITY; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[4] = -INFINITY; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_params[0] = NAN; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_params[0] = INFINITY; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
-  tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_params[0] = -INFINITY; tp_isothermal_jacobian_snap();
-  expect(respect_tp_isothermal_jacobian(tp_isothermal_jacobian_pressure, (size_t)5u, tp_isothermal_jacobian_params, tp_isothermal_jacobian_temp_out, tp_isothermal_jacobian_jac), RESPECT_ERR_NON_FINITE, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
+    expect(tp_isothermal_jacobian_call(-1, -1, -1, 0.0), RESPECT_OK, tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1};
+    for (k = 0; k < 4; k++) {
+    tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
+    expect(tp_isothermal_jacobian_call(k, -1, -1, 0.0), (respect_status)want[k], tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_snap();
+    expect(tp_isothermal_jacobian_call(-1, k, -1, 0.0), (respect_status)want[k], tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_pressure[pos[k]] = NF[j]; tp_isothermal_jacobian_snap();
+    expect(tp_isothermal_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    tp_isothermal_jacobian_reset(); tp_isothermal_jacobian_params[pos[k]] = NF[j]; tp_isothermal_jacobian_snap();
+    expect(tp_isothermal_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], tp_isothermal_jacobian_untouched(), "respect_tp_isothermal_jacobian", __LINE__);
+  } }
 }
 
 /* respect_disk_weights */
@@ -404,49 +370,37 @@ static int disk_weights_untouched(void) {
   ok &= untouched(disk_weights_out, 24);
   return ok;
 }
+static respect_status disk_weights_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_disk_weights(zero == 0 ? (size_t)0 : (size_t)8u, zero == 1 ? (size_t)0 : (size_t)16u, zero == 2 ? (size_t)0 : (size_t)4u, nul == 0 ? NULL : disk_weights_nodes, zero == 3 ? (size_t)0 : (size_t)3u, nul == 1 ? NULL : disk_weights_phase, zero == 4 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : disk_weights_out);
+}
 static void matrix_disk_weights(void) {
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_OK, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, NULL, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NULL_POINTER, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, NULL, (size_t)2u, disk_weights_out), RESPECT_ERR_NULL_POINTER, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, NULL), RESPECT_ERR_NULL_POINTER, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)0u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_BAD_LENGTH, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)0u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_BAD_LENGTH, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)0u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_BAD_LENGTH, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)0u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_BAD_LENGTH, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)0u, disk_weights_out), RESPECT_ERR_BAD_LENGTH, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_nodes[0] = NAN; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_nodes[2] = NAN; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_nodes[0] = INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_nodes[2] = INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_nodes[0] = -INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_nodes[2] = -INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_phase[0] = NAN; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_phase[1] = NAN; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_phase[0] = INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_phase[1] = INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_phase[0] = -INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
-  disk_weights_reset(); disk_weights_phase[1] = -INFINITY; disk_weights_snap();
-  expect(respect_disk_weights((size_t)8u, (size_t)16u, (size_t)4u, disk_weights_nodes, (size_t)3u, disk_weights_phase, (size_t)2u, disk_weights_out), RESPECT_ERR_NON_FINITE, disk_weights_untouched(), "respect_disk_weights", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    disk_weights_reset(); disk_weights_snap();
+    expect(disk_weights_call(-1, -1, -1, 0.0), RESPECT_OK, disk_weights_untouched(), "respect_disk_weights", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    disk_weights_reset(); disk_weights_snap();
+    expect(disk_weights_call(k, -1, -1, 0.0), (respect_status)want[k], disk_weights_untouched(), "respect_disk_weights", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 2, 2, 2};
+    for (k = 0; k < 5; k++) { if (want[k] < 0) continue;
+    disk_weights_reset(); disk_weights_snap();
+    expect(disk_weights_call(-1, k, -1, 0.0), (respect_status)want[k], disk_weights_untouched(), "respect_disk_weights", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_weights_reset(); disk_weights_nodes[pos[k]] = NF[j]; disk_weights_snap();
+    expect(disk_weights_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_weights_untouched(), "respect_disk_weights", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_weights_reset(); disk_weights_phase[pos[k]] = NF[j]; disk_weights_snap();
+    expect(disk_weights_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_weights_untouched(), "respect_disk_weights", __LINE__);
+  } }
 }
 
 /* respect_disk_flux_nodes */
@@ -470,65 +424,42 @@ static int disk_flux_nodes_untouched(void) {
   ok &= untouched(disk_flux_nodes_out, 4);
   return ok;
 }
+static respect_status disk_flux_nodes_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_disk_flux_nodes(zero == 0 ? (size_t)0 : (size_t)8u, zero == 1 ? (size_t)0 : (size_t)16u, zero == 2 ? (size_t)0 : (size_t)4u, nul == 0 ? NULL : disk_flux_nodes_nodes, zero == 3 ? (size_t)0 : (size_t)3u, nul == 1 ? NULL : disk_flux_nodes_inodes, zero == 4 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : disk_flux_nodes_phase, zero == 5 ? (size_t)0 : (size_t)2u, nul == 3 ? NULL : disk_flux_nodes_out);
+}
 static void matrix_disk_flux_nodes(void) {
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_OK, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, NULL, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NULL_POINTER, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, NULL, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NULL_POINTER, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, NULL, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NULL_POINTER, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, NULL), RESPECT_ERR_NULL_POINTER, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)0u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_BAD_LENGTH, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)0u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_BAD_LENGTH, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)0u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_BAD_LENGTH, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)0u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_BAD_LENGTH, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)0u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_BAD_LENGTH, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)0u, disk_flux_nodes_out), RESPECT_ERR_BAD_LENGTH, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_nodes[0] = NAN; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_nodes[2] = NAN; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_nodes[0] = INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_nodes[2] = INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_nodes[0] = -INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_nodes[2] = -INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_inodes[0] = NAN; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_inodes[23] = NAN; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_inodes[0] = INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_inodes[23] = INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_inodes[0] = -INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_inodes[23] = -INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_phase[0] = NAN; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_phase[1] = NAN; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_phase[0] = INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_phase[1] = INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_phase[0] = -INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
-  disk_flux_nodes_reset(); disk_flux_nodes_phase[1] = -INFINITY; disk_flux_nodes_snap();
-  expect(respect_disk_flux_nodes((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_nodes_nodes, (size_t)3u, disk_flux_nodes_inodes, (size_t)2u, disk_flux_nodes_phase, (size_t)2u, disk_flux_nodes_out), RESPECT_ERR_NON_FINITE, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    disk_flux_nodes_reset(); disk_flux_nodes_snap();
+    expect(disk_flux_nodes_call(-1, -1, -1, 0.0), RESPECT_OK, disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1};
+    for (k = 0; k < 4; k++) {
+    disk_flux_nodes_reset(); disk_flux_nodes_snap();
+    expect(disk_flux_nodes_call(k, -1, -1, 0.0), (respect_status)want[k], disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 2, 2, 2, 2};
+    for (k = 0; k < 6; k++) { if (want[k] < 0) continue;
+    disk_flux_nodes_reset(); disk_flux_nodes_snap();
+    expect(disk_flux_nodes_call(-1, k, -1, 0.0), (respect_status)want[k], disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_flux_nodes_reset(); disk_flux_nodes_nodes[pos[k]] = NF[j]; disk_flux_nodes_snap();
+    expect(disk_flux_nodes_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 23};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_flux_nodes_reset(); disk_flux_nodes_inodes[pos[k]] = NF[j]; disk_flux_nodes_snap();
+    expect(disk_flux_nodes_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_flux_nodes_reset(); disk_flux_nodes_phase[pos[k]] = NF[j]; disk_flux_nodes_snap();
+    expect(disk_flux_nodes_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_flux_nodes_untouched(), "respect_disk_flux_nodes", __LINE__);
+  } }
 }
 
 /* respect_disk_flux */
@@ -558,75 +489,42 @@ static int disk_flux_untouched(void) {
   ok &= untouched(disk_flux_out, 4);
   return ok;
 }
+static respect_status disk_flux_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_disk_flux(zero == 0 ? (size_t)0 : (size_t)8u, zero == 1 ? (size_t)0 : (size_t)16u, zero == 2 ? (size_t)0 : (size_t)4u, nul == 0 ? NULL : disk_flux_tau, nul == 1 ? NULL : disk_flux_bbody, zero == 3 ? (size_t)0 : (size_t)4u, zero == 4 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : disk_flux_ideep, zero == 5 ? (size_t)0 : (size_t)0u, INT32_C(1), zero == 6 ? (size_t)0 : (size_t)0u, nul == 3 ? NULL : disk_flux_phase, zero == 7 ? (size_t)0 : (size_t)2u, nul == 4 ? NULL : disk_flux_scratch, zero == 8 ? (size_t)0 : (size_t)52u, nul == 5 ? NULL : disk_flux_out);
+}
 static void matrix_disk_flux(void) {
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, NULL, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, NULL, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, NULL, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, NULL, (size_t)52u, disk_flux_out), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, NULL), RESPECT_ERR_NULL_POINTER, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)0u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)0u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)0u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)0u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)0u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)0u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)0u, disk_flux_out), RESPECT_ERR_BAD_LENGTH, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_tau[0] = NAN; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_tau[31] = NAN; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_tau[0] = INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_tau[31] = INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_tau[0] = -INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_tau[31] = -INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_bbody[0] = NAN; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_bbody[31] = NAN; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_bbody[0] = INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_bbody[31] = INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_bbody[0] = -INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_bbody[31] = -INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_phase[0] = NAN; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_phase[1] = NAN; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_phase[0] = INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_phase[1] = INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_phase[0] = -INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
-  disk_flux_reset(); disk_flux_phase[1] = -INFINITY; disk_flux_snap();
-  expect(respect_disk_flux((size_t)8u, (size_t)16u, (size_t)4u, disk_flux_tau, disk_flux_bbody, (size_t)4u, (size_t)2u, disk_flux_ideep, (size_t)0u, INT32_C(1), (size_t)0u, disk_flux_phase, (size_t)2u, disk_flux_scratch, (size_t)52u, disk_flux_out), RESPECT_ERR_NON_FINITE, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    disk_flux_reset(); disk_flux_snap();
+    expect(disk_flux_call(-1, -1, -1, 0.0), RESPECT_OK, disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1, 1, 1};
+    for (k = 0; k < 6; k++) {
+    disk_flux_reset(); disk_flux_snap();
+    expect(disk_flux_call(k, -1, -1, 0.0), (respect_status)want[k], disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 2, 2, 2, 0, 0, 2, 2};
+    for (k = 0; k < 9; k++) { if (want[k] < 0) continue;
+    disk_flux_reset(); disk_flux_snap();
+    expect(disk_flux_call(-1, k, -1, 0.0), (respect_status)want[k], disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 31};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_flux_reset(); disk_flux_tau[pos[k]] = NF[j]; disk_flux_snap();
+    expect(disk_flux_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 31};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_flux_reset(); disk_flux_bbody[pos[k]] = NF[j]; disk_flux_snap();
+    expect(disk_flux_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    disk_flux_reset(); disk_flux_phase[pos[k]] = NF[j]; disk_flux_snap();
+    expect(disk_flux_call(-1, -1, -1, 0.0), (respect_status)want[j], disk_flux_untouched(), "respect_disk_flux", __LINE__);
+  } }
 }
 
 /* respect_optical_depth */
@@ -650,53 +548,42 @@ static int optical_depth_untouched(void) {
   { size_t i; for (i = 0; i < 2; i++) ok &= optical_depth_ideep[i] == INT32_C(-777); }
   return ok;
 }
+static respect_status optical_depth_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_optical_depth(nul == 0 ? NULL : optical_depth_extinction, nul == 1 ? NULL : optical_depth_altitude, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, zero == 2 ? (size_t)0 : (size_t)0u, sc == 0 ? v : 2.0, nul == 2 ? NULL : optical_depth_tau, nul == 3 ? NULL : optical_depth_ideep);
+}
 static void matrix_optical_depth(void) {
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_OK, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(NULL, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, NULL, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, NULL, optical_depth_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, NULL), RESPECT_ERR_NULL_POINTER, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)0u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_BAD_LENGTH, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)0u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_BAD_LENGTH, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_OK, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_extinction[0] = NAN; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_extinction[7] = NAN; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_extinction[0] = INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_extinction[7] = INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_extinction[0] = -INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_extinction[7] = -INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_altitude[0] = NAN; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_altitude[3] = NAN; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_altitude[0] = INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_altitude[3] = INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_altitude[0] = -INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_altitude[3] = -INFINITY; optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, 2.0, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, NAN, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_NON_FINITE, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, INFINITY, optical_depth_tau, optical_depth_ideep), RESPECT_OK, optical_depth_untouched(), "respect_optical_depth", __LINE__);
-  optical_depth_reset(); optical_depth_snap();
-  expect(respect_optical_depth(optical_depth_extinction, optical_depth_altitude, (size_t)4u, (size_t)2u, (size_t)0u, -INFINITY, optical_depth_tau, optical_depth_ideep), RESPECT_ERR_DOMAIN, optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    optical_depth_reset(); optical_depth_snap();
+    expect(optical_depth_call(-1, -1, -1, 0.0), RESPECT_OK, optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1};
+    for (k = 0; k < 4; k++) {
+    optical_depth_reset(); optical_depth_snap();
+    expect(optical_depth_call(k, -1, -1, 0.0), (respect_status)want[k], optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0};
+    for (k = 0; k < 3; k++) { if (want[k] < 0) continue;
+    optical_depth_reset(); optical_depth_snap();
+    expect(optical_depth_call(-1, k, -1, 0.0), (respect_status)want[k], optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  } }
+  { static const int want[1][3] = {{3, 0, 4}};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    optical_depth_reset(); optical_depth_snap();
+    expect(optical_depth_call(-1, -1, k, NF[j]), (respect_status)want[k][j], optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    optical_depth_reset(); optical_depth_extinction[pos[k]] = NF[j]; optical_depth_snap();
+    expect(optical_depth_call(-1, -1, -1, 0.0), (respect_status)want[j], optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 3};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    optical_depth_reset(); optical_depth_altitude[pos[k]] = NF[j]; optical_depth_snap();
+    expect(optical_depth_call(-1, -1, -1, 0.0), (respect_status)want[j], optical_depth_untouched(), "respect_optical_depth", __LINE__);
+  } }
 }
 
 /* respect_optical_depth_pressure */
@@ -723,63 +610,47 @@ static int optical_depth_pressure_untouched(void) {
   { size_t i; for (i = 0; i < 2; i++) ok &= optical_depth_pressure_ideep[i] == INT32_C(-777); }
   return ok;
 }
+static respect_status optical_depth_pressure_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_optical_depth_pressure(nul == 0 ? NULL : optical_depth_pressure_kappa, nul == 1 ? NULL : optical_depth_pressure_pressure, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : optical_depth_pressure_gravity, zero == 2 ? (size_t)0 : (size_t)1u, zero == 3 ? (size_t)0 : (size_t)0u, sc == 0 ? v : INFINITY, nul == 3 ? NULL : optical_depth_pressure_tau, nul == 4 ? NULL : optical_depth_pressure_ideep);
+}
 static void matrix_optical_depth_pressure(void) {
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_OK, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(NULL, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, NULL, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, NULL, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, NULL, optical_depth_pressure_ideep), RESPECT_ERR_NULL_POINTER, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, NULL), RESPECT_ERR_NULL_POINTER, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)0u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_BAD_LENGTH, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)0u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_BAD_LENGTH, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)0u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_BAD_LENGTH, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_OK, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_kappa[0] = NAN; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_kappa[7] = NAN; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_kappa[0] = INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_kappa[7] = INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_kappa[0] = -INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_kappa[7] = -INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_pressure[0] = NAN; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_pressure[3] = NAN; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_pressure[0] = INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_pressure[3] = INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_pressure[0] = -INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_pressure[3] = -INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_gravity[0] = NAN; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_gravity[0] = INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_gravity[0] = -INFINITY; optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, NAN, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_NON_FINITE, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_OK, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
-  optical_depth_pressure_reset(); optical_depth_pressure_snap();
-  expect(respect_optical_depth_pressure(optical_depth_pressure_kappa, optical_depth_pressure_pressure, (size_t)4u, (size_t)2u, optical_depth_pressure_gravity, (size_t)1u, (size_t)0u, -INFINITY, optical_depth_pressure_tau, optical_depth_pressure_ideep), RESPECT_ERR_DOMAIN, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    optical_depth_pressure_reset(); optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(-1, -1, -1, 0.0), RESPECT_OK, optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1};
+    for (k = 0; k < 5; k++) {
+    optical_depth_pressure_reset(); optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(k, -1, -1, 0.0), (respect_status)want[k], optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 2, 0};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    optical_depth_pressure_reset(); optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(-1, k, -1, 0.0), (respect_status)want[k], optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  } }
+  { static const int want[1][3] = {{3, 0, 4}};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    optical_depth_pressure_reset(); optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(-1, -1, k, NF[j]), (respect_status)want[k][j], optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    optical_depth_pressure_reset(); optical_depth_pressure_kappa[pos[k]] = NF[j]; optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(-1, -1, -1, 0.0), (respect_status)want[j], optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 3};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    optical_depth_pressure_reset(); optical_depth_pressure_pressure[pos[k]] = NF[j]; optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(-1, -1, -1, 0.0), (respect_status)want[j], optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    optical_depth_pressure_reset(); optical_depth_pressure_gravity[pos[k]] = NF[j]; optical_depth_pressure_snap();
+    expect(optical_depth_pressure_call(-1, -1, -1, 0.0), (respect_status)want[j], optical_depth_pressure_untouched(), "respect_optical_depth_pressure", __LINE__);
+  } }
 }
 
 /* respect_intensity */
@@ -806,63 +677,42 @@ static int intensity_untouched(void) {
   ok &= untouched(intensity_out, 4);
   return ok;
 }
+static respect_status intensity_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_intensity(nul == 0 ? NULL : intensity_tau, nul == 1 ? NULL : intensity_bbody, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : intensity_ideep, zero == 2 ? (size_t)0 : (size_t)0u, nul == 3 ? NULL : intensity_mu, zero == 3 ? (size_t)0 : (size_t)2u, INT32_C(1), nul == 4 ? NULL : intensity_out);
+}
 static void matrix_intensity(void) {
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_OK, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(NULL, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NULL_POINTER, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, NULL, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NULL_POINTER, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_OK, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, NULL, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NULL_POINTER, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), NULL), RESPECT_ERR_NULL_POINTER, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)0u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_BAD_LENGTH, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)0u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_BAD_LENGTH, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_OK, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)0u, INT32_C(1), intensity_out), RESPECT_ERR_BAD_LENGTH, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_tau[0] = NAN; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_tau[7] = NAN; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_tau[0] = INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_tau[7] = INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_tau[0] = -INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_tau[7] = -INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_bbody[0] = NAN; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_bbody[7] = NAN; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_bbody[0] = INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_bbody[7] = INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_bbody[0] = -INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_bbody[7] = -INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_mu[0] = NAN; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_mu[1] = NAN; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_mu[0] = INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_mu[1] = INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_mu[0] = -INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
-  intensity_reset(); intensity_mu[1] = -INFINITY; intensity_snap();
-  expect(respect_intensity(intensity_tau, intensity_bbody, (size_t)4u, (size_t)2u, intensity_ideep, (size_t)0u, intensity_mu, (size_t)2u, INT32_C(1), intensity_out), RESPECT_ERR_NON_FINITE, intensity_untouched(), "respect_intensity", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    intensity_reset(); intensity_snap();
+    expect(intensity_call(-1, -1, -1, 0.0), RESPECT_OK, intensity_untouched(), "respect_intensity", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1, 1};
+    for (k = 0; k < 5; k++) {
+    intensity_reset(); intensity_snap();
+    expect(intensity_call(k, -1, -1, 0.0), (respect_status)want[k], intensity_untouched(), "respect_intensity", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0, 2};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    intensity_reset(); intensity_snap();
+    expect(intensity_call(-1, k, -1, 0.0), (respect_status)want[k], intensity_untouched(), "respect_intensity", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_reset(); intensity_tau[pos[k]] = NF[j]; intensity_snap();
+    expect(intensity_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_untouched(), "respect_intensity", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_reset(); intensity_bbody[pos[k]] = NF[j]; intensity_snap();
+    expect(intensity_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_untouched(), "respect_intensity", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_reset(); intensity_mu[pos[k]] = NF[j]; intensity_snap();
+    expect(intensity_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_untouched(), "respect_intensity", __LINE__);
+  } }
 }
 
 /* respect_flux */
@@ -892,77 +742,47 @@ static int flux_untouched(void) {
   ok &= untouched(flux_out, 2);
   return ok;
 }
+static respect_status flux_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_flux(nul == 0 ? NULL : flux_tau, nul == 1 ? NULL : flux_bbody, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : flux_ideep, zero == 2 ? (size_t)0 : (size_t)0u, nul == 3 ? NULL : flux_mu, nul == 4 ? NULL : flux_weights, zero == 3 ? (size_t)0 : (size_t)2u, INT32_C(0), nul == 5 ? NULL : flux_out);
+}
 static void matrix_flux(void) {
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_OK, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(NULL, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NULL_POINTER, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, NULL, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NULL_POINTER, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_OK, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, NULL, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NULL_POINTER, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, NULL, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NULL_POINTER, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), NULL), RESPECT_ERR_NULL_POINTER, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)0u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_BAD_LENGTH, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)0u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_BAD_LENGTH, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_OK, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)0u, INT32_C(0), flux_out), RESPECT_ERR_BAD_LENGTH, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_tau[0] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_tau[7] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_tau[0] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_tau[7] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_tau[0] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_tau[7] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_bbody[0] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_bbody[7] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_bbody[0] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_bbody[7] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_bbody[0] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_bbody[7] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_mu[0] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_mu[1] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_mu[0] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_mu[1] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_mu[0] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_mu[1] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_weights[0] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_weights[1] = NAN; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_weights[0] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_weights[1] = INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_weights[0] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
-  flux_reset(); flux_weights[1] = -INFINITY; flux_snap();
-  expect(respect_flux(flux_tau, flux_bbody, (size_t)4u, (size_t)2u, flux_ideep, (size_t)0u, flux_mu, flux_weights, (size_t)2u, INT32_C(0), flux_out), RESPECT_ERR_NON_FINITE, flux_untouched(), "respect_flux", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    flux_reset(); flux_snap();
+    expect(flux_call(-1, -1, -1, 0.0), RESPECT_OK, flux_untouched(), "respect_flux", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1, 1, 1};
+    for (k = 0; k < 6; k++) {
+    flux_reset(); flux_snap();
+    expect(flux_call(k, -1, -1, 0.0), (respect_status)want[k], flux_untouched(), "respect_flux", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0, 2};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    flux_reset(); flux_snap();
+    expect(flux_call(-1, k, -1, 0.0), (respect_status)want[k], flux_untouched(), "respect_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_reset(); flux_tau[pos[k]] = NF[j]; flux_snap();
+    expect(flux_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_untouched(), "respect_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_reset(); flux_bbody[pos[k]] = NF[j]; flux_snap();
+    expect(flux_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_untouched(), "respect_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_reset(); flux_mu[pos[k]] = NF[j]; flux_snap();
+    expect(flux_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_untouched(), "respect_flux", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_reset(); flux_weights[pos[k]] = NF[j]; flux_snap();
+    expect(flux_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_untouched(), "respect_flux", __LINE__);
+  } }
 }
 
 /* respect_flux_gauss */
@@ -986,49 +806,37 @@ static int flux_gauss_untouched(void) {
   ok &= untouched(flux_gauss_out, 2);
   return ok;
 }
+static respect_status flux_gauss_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_flux_gauss(nul == 0 ? NULL : flux_gauss_tau, nul == 1 ? NULL : flux_gauss_bbody, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : flux_gauss_ideep, zero == 2 ? (size_t)0 : (size_t)0u, zero == 3 ? (size_t)0 : (size_t)4u, INT32_C(1), nul == 3 ? NULL : flux_gauss_out);
+}
 static void matrix_flux_gauss(void) {
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_OK, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(NULL, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NULL_POINTER, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, NULL, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NULL_POINTER, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_OK, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), NULL), RESPECT_ERR_NULL_POINTER, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)0u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_BAD_LENGTH, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)0u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_BAD_LENGTH, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_OK, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)0u, INT32_C(1), flux_gauss_out), RESPECT_ERR_DOMAIN, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_tau[0] = NAN; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_tau[7] = NAN; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_tau[0] = INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_tau[7] = INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_tau[0] = -INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_tau[7] = -INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_bbody[0] = NAN; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_bbody[7] = NAN; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_bbody[0] = INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_bbody[7] = INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_bbody[0] = -INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
-  flux_gauss_reset(); flux_gauss_bbody[7] = -INFINITY; flux_gauss_snap();
-  expect(respect_flux_gauss(flux_gauss_tau, flux_gauss_bbody, (size_t)4u, (size_t)2u, flux_gauss_ideep, (size_t)0u, (size_t)4u, INT32_C(1), flux_gauss_out), RESPECT_ERR_NON_FINITE, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    flux_gauss_reset(); flux_gauss_snap();
+    expect(flux_gauss_call(-1, -1, -1, 0.0), RESPECT_OK, flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1};
+    for (k = 0; k < 4; k++) {
+    flux_gauss_reset(); flux_gauss_snap();
+    expect(flux_gauss_call(k, -1, -1, 0.0), (respect_status)want[k], flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0, 4};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    flux_gauss_reset(); flux_gauss_snap();
+    expect(flux_gauss_call(-1, k, -1, 0.0), (respect_status)want[k], flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_gauss_reset(); flux_gauss_tau[pos[k]] = NF[j]; flux_gauss_snap();
+    expect(flux_gauss_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_gauss_reset(); flux_gauss_bbody[pos[k]] = NF[j]; flux_gauss_snap();
+    expect(flux_gauss_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_gauss_untouched(), "respect_flux_gauss", __LINE__);
+  } }
 }
 
 /* respect_flux_e3 */
@@ -1052,47 +860,37 @@ static int flux_e3_untouched(void) {
   ok &= untouched(flux_e3_out, 2);
   return ok;
 }
+static respect_status flux_e3_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_flux_e3(nul == 0 ? NULL : flux_e3_tau, nul == 1 ? NULL : flux_e3_bbody, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : flux_e3_ideep, zero == 2 ? (size_t)0 : (size_t)0u, nul == 3 ? NULL : flux_e3_out);
+}
 static void matrix_flux_e3(void) {
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_OK, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(NULL, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NULL_POINTER, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, NULL, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NULL_POINTER, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, flux_e3_out), RESPECT_OK, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, NULL), RESPECT_ERR_NULL_POINTER, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)0u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_BAD_LENGTH, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)0u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_BAD_LENGTH, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_OK, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_tau[0] = NAN; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_tau[7] = NAN; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_tau[0] = INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_tau[7] = INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_tau[0] = -INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_tau[7] = -INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_bbody[0] = NAN; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_bbody[7] = NAN; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_bbody[0] = INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_bbody[7] = INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_bbody[0] = -INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
-  flux_e3_reset(); flux_e3_bbody[7] = -INFINITY; flux_e3_snap();
-  expect(respect_flux_e3(flux_e3_tau, flux_e3_bbody, (size_t)4u, (size_t)2u, flux_e3_ideep, (size_t)0u, flux_e3_out), RESPECT_ERR_NON_FINITE, flux_e3_untouched(), "respect_flux_e3", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    flux_e3_reset(); flux_e3_snap();
+    expect(flux_e3_call(-1, -1, -1, 0.0), RESPECT_OK, flux_e3_untouched(), "respect_flux_e3", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1};
+    for (k = 0; k < 4; k++) {
+    flux_e3_reset(); flux_e3_snap();
+    expect(flux_e3_call(k, -1, -1, 0.0), (respect_status)want[k], flux_e3_untouched(), "respect_flux_e3", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0};
+    for (k = 0; k < 3; k++) { if (want[k] < 0) continue;
+    flux_e3_reset(); flux_e3_snap();
+    expect(flux_e3_call(-1, k, -1, 0.0), (respect_status)want[k], flux_e3_untouched(), "respect_flux_e3", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_e3_reset(); flux_e3_tau[pos[k]] = NF[j]; flux_e3_snap();
+    expect(flux_e3_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_e3_untouched(), "respect_flux_e3", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_e3_reset(); flux_e3_bbody[pos[k]] = NF[j]; flux_e3_snap();
+    expect(flux_e3_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_e3_untouched(), "respect_flux_e3", __LINE__);
+  } }
 }
 
 /* respect_gauss_legendre_mu */
@@ -1110,15 +908,27 @@ static int gauss_legendre_mu_untouched(void) {
   ok &= untouched(gauss_legendre_mu_weights, 4);
   return ok;
 }
+static respect_status gauss_legendre_mu_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_gauss_legendre_mu(zero == 0 ? (size_t)0 : (size_t)4u, nul == 0 ? NULL : gauss_legendre_mu_mu, nul == 1 ? NULL : gauss_legendre_mu_weights);
+}
 static void matrix_gauss_legendre_mu(void) {
-  gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
-  expect(respect_gauss_legendre_mu((size_t)4u, gauss_legendre_mu_mu, gauss_legendre_mu_weights), RESPECT_OK, gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
-  gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
-  expect(respect_gauss_legendre_mu((size_t)4u, NULL, gauss_legendre_mu_weights), RESPECT_ERR_NULL_POINTER, gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
-  gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
-  expect(respect_gauss_legendre_mu((size_t)4u, gauss_legendre_mu_mu, NULL), RESPECT_ERR_NULL_POINTER, gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
-  gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
-  expect(respect_gauss_legendre_mu((size_t)0u, gauss_legendre_mu_mu, gauss_legendre_mu_weights), RESPECT_ERR_DOMAIN, gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
+    expect(gauss_legendre_mu_call(-1, -1, -1, 0.0), RESPECT_OK, gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
+  }
+  { static const int want[] = {1, 1};
+    for (k = 0; k < 2; k++) {
+    gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
+    expect(gauss_legendre_mu_call(k, -1, -1, 0.0), (respect_status)want[k], gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
+  } }
+  { static const int want[] = {4};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    gauss_legendre_mu_reset(); gauss_legendre_mu_snap();
+    expect(gauss_legendre_mu_call(-1, k, -1, 0.0), (respect_status)want[k], gauss_legendre_mu_untouched(), "respect_gauss_legendre_mu", __LINE__);
+  } }
 }
 
 /* respect_pyratbay_angles */
@@ -1136,13 +946,22 @@ static int pyratbay_angles_untouched(void) {
   ok &= untouched(pyratbay_angles_weights, 5);
   return ok;
 }
+static respect_status pyratbay_angles_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_pyratbay_angles(nul == 0 ? NULL : pyratbay_angles_mu, nul == 1 ? NULL : pyratbay_angles_weights);
+}
 static void matrix_pyratbay_angles(void) {
-  pyratbay_angles_reset(); pyratbay_angles_snap();
-  expect(respect_pyratbay_angles(pyratbay_angles_mu, pyratbay_angles_weights), RESPECT_OK, pyratbay_angles_untouched(), "respect_pyratbay_angles", __LINE__);
-  pyratbay_angles_reset(); pyratbay_angles_snap();
-  expect(respect_pyratbay_angles(NULL, pyratbay_angles_weights), RESPECT_ERR_NULL_POINTER, pyratbay_angles_untouched(), "respect_pyratbay_angles", __LINE__);
-  pyratbay_angles_reset(); pyratbay_angles_snap();
-  expect(respect_pyratbay_angles(pyratbay_angles_mu, NULL), RESPECT_ERR_NULL_POINTER, pyratbay_angles_untouched(), "respect_pyratbay_angles", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    pyratbay_angles_reset(); pyratbay_angles_snap();
+    expect(pyratbay_angles_call(-1, -1, -1, 0.0), RESPECT_OK, pyratbay_angles_untouched(), "respect_pyratbay_angles", __LINE__);
+  }
+  { static const int want[] = {1, 1};
+    for (k = 0; k < 2; k++) {
+    pyratbay_angles_reset(); pyratbay_angles_snap();
+    expect(pyratbay_angles_call(k, -1, -1, 0.0), (respect_status)want[k], pyratbay_angles_untouched(), "respect_pyratbay_angles", __LINE__);
+  } }
 }
 
 /* respect_cloud_deck */
@@ -1178,65 +997,47 @@ static int cloud_deck_untouched(void) {
   { size_t i; for (i = 0; i < 1; i++) ok &= cloud_deck_icloud[i] == INT32_C(-777); }
   return ok;
 }
+static respect_status cloud_deck_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_cloud_deck(nul == 0 ? NULL : cloud_deck_pressure, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, sc == 0 ? v : 0.55, nul == 1 ? NULL : cloud_deck_tau, nul == 2 ? NULL : cloud_deck_bbody, nul == 3 ? NULL : cloud_deck_ideep, nul == 4 ? NULL : cloud_deck_icloud);
+}
 static void matrix_cloud_deck(void) {
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_OK, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(NULL, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NULL_POINTER, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, NULL, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NULL_POINTER, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, NULL, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NULL_POINTER, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, NULL, cloud_deck_icloud), RESPECT_ERR_NULL_POINTER, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, NULL), RESPECT_ERR_NULL_POINTER, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)0u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_BAD_LENGTH, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)0u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_BAD_LENGTH, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_pressure[0] = NAN; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_pressure[3] = NAN; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_pressure[0] = INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_pressure[3] = INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_pressure[0] = -INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_pressure[3] = -INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, NAN, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, INFINITY, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, -INFINITY, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_tau[0] = NAN; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_tau[7] = NAN; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_tau[0] = INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_tau[7] = INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_tau[0] = -INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_tau[7] = -INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_bbody[0] = NAN; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_bbody[7] = NAN; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_bbody[0] = INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_bbody[7] = INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_bbody[0] = -INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
-  cloud_deck_reset(); cloud_deck_bbody[7] = -INFINITY; cloud_deck_snap();
-  expect(respect_cloud_deck(cloud_deck_pressure, (size_t)4u, (size_t)2u, 0.55, cloud_deck_tau, cloud_deck_bbody, cloud_deck_ideep, cloud_deck_icloud), RESPECT_ERR_NON_FINITE, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    cloud_deck_reset(); cloud_deck_snap();
+    expect(cloud_deck_call(-1, -1, -1, 0.0), RESPECT_OK, cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1};
+    for (k = 0; k < 5; k++) {
+    cloud_deck_reset(); cloud_deck_snap();
+    expect(cloud_deck_call(k, -1, -1, 0.0), (respect_status)want[k], cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  } }
+  { static const int want[] = {2, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    cloud_deck_reset(); cloud_deck_snap();
+    expect(cloud_deck_call(-1, k, -1, 0.0), (respect_status)want[k], cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  } }
+  { static const int want[1][3] = {{3, 3, 3}};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    cloud_deck_reset(); cloud_deck_snap();
+    expect(cloud_deck_call(-1, -1, k, NF[j]), (respect_status)want[k][j], cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 3};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    cloud_deck_reset(); cloud_deck_pressure[pos[k]] = NF[j]; cloud_deck_snap();
+    expect(cloud_deck_call(-1, -1, -1, 0.0), (respect_status)want[j], cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    cloud_deck_reset(); cloud_deck_tau[pos[k]] = NF[j]; cloud_deck_snap();
+    expect(cloud_deck_call(-1, -1, -1, 0.0), (respect_status)want[j], cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    cloud_deck_reset(); cloud_deck_bbody[pos[k]] = NF[j]; cloud_deck_snap();
+    expect(cloud_deck_call(-1, -1, -1, 0.0), (respect_status)want[j], cloud_deck_untouched(), "respect_cloud_deck", __LINE__);
+  } }
 }
 
 /* respect_intensity_jacobian */
@@ -1266,77 +1067,47 @@ static int intensity_jacobian_untouched(void) {
   ok &= untouched(intensity_jacobian_out, 16);
   return ok;
 }
+static respect_status intensity_jacobian_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_intensity_jacobian(nul == 0 ? NULL : intensity_jacobian_tau, nul == 1 ? NULL : intensity_jacobian_bbody, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : intensity_jacobian_ideep, zero == 2 ? (size_t)0 : (size_t)0u, nul == 3 ? NULL : intensity_jacobian_mu, zero == 3 ? (size_t)0 : (size_t)2u, INT32_C(1), nul == 4 ? NULL : intensity_jacobian_dbdt, nul == 5 ? NULL : intensity_jacobian_out);
+}
 static void matrix_intensity_jacobian(void) {
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_OK, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(NULL, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NULL_POINTER, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, NULL, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NULL_POINTER, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_OK, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, NULL, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NULL_POINTER, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), NULL, intensity_jacobian_out), RESPECT_OK, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, NULL), RESPECT_ERR_NULL_POINTER, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)0u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_BAD_LENGTH, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)0u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_BAD_LENGTH, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_OK, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)0u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_BAD_LENGTH, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_tau[0] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_tau[7] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_tau[0] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_tau[7] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_tau[0] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_tau[7] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_bbody[0] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_bbody[7] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_bbody[0] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_bbody[7] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_bbody[0] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_bbody[7] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_mu[0] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_mu[1] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_mu[0] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_mu[1] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_mu[0] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_mu[1] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_dbdt[0] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_dbdt[7] = NAN; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_dbdt[0] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_dbdt[7] = INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_dbdt[0] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
-  intensity_jacobian_reset(); intensity_jacobian_dbdt[7] = -INFINITY; intensity_jacobian_snap();
-  expect(respect_intensity_jacobian(intensity_jacobian_tau, intensity_jacobian_bbody, (size_t)4u, (size_t)2u, intensity_jacobian_ideep, (size_t)0u, intensity_jacobian_mu, (size_t)2u, INT32_C(1), intensity_jacobian_dbdt, intensity_jacobian_out), RESPECT_ERR_NON_FINITE, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    intensity_jacobian_reset(); intensity_jacobian_snap();
+    expect(intensity_jacobian_call(-1, -1, -1, 0.0), RESPECT_OK, intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1, 0, 1};
+    for (k = 0; k < 6; k++) {
+    intensity_jacobian_reset(); intensity_jacobian_snap();
+    expect(intensity_jacobian_call(k, -1, -1, 0.0), (respect_status)want[k], intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0, 2};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    intensity_jacobian_reset(); intensity_jacobian_snap();
+    expect(intensity_jacobian_call(-1, k, -1, 0.0), (respect_status)want[k], intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_jacobian_reset(); intensity_jacobian_tau[pos[k]] = NF[j]; intensity_jacobian_snap();
+    expect(intensity_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_jacobian_reset(); intensity_jacobian_bbody[pos[k]] = NF[j]; intensity_jacobian_snap();
+    expect(intensity_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_jacobian_reset(); intensity_jacobian_mu[pos[k]] = NF[j]; intensity_jacobian_snap();
+    expect(intensity_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    intensity_jacobian_reset(); intensity_jacobian_dbdt[pos[k]] = NF[j]; intensity_jacobian_snap();
+    expect(intensity_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], intensity_jacobian_untouched(), "respect_intensity_jacobian", __LINE__);
+  } }
 }
 
 /* respect_flux_jacobian */
@@ -1369,91 +1140,52 @@ static int flux_jacobian_untouched(void) {
   ok &= untouched(flux_jacobian_out, 8);
   return ok;
 }
+static respect_status flux_jacobian_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_flux_jacobian(nul == 0 ? NULL : flux_jacobian_tau, nul == 1 ? NULL : flux_jacobian_bbody, zero == 0 ? (size_t)0 : (size_t)4u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : flux_jacobian_ideep, zero == 2 ? (size_t)0 : (size_t)0u, nul == 3 ? NULL : flux_jacobian_mu, nul == 4 ? NULL : flux_jacobian_weights, zero == 3 ? (size_t)0 : (size_t)2u, INT32_C(1), nul == 5 ? NULL : flux_jacobian_dbdt, nul == 6 ? NULL : flux_jacobian_out);
+}
 static void matrix_flux_jacobian(void) {
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_OK, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(NULL, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NULL_POINTER, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, NULL, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NULL_POINTER, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, NULL, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_OK, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, NULL, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NULL_POINTER, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, NULL, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NULL_POINTER, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), NULL, flux_jacobian_out), RESPECT_OK, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, NULL), RESPECT_ERR_NULL_POINTER, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)0u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_BAD_LENGTH, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)0u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_BAD_LENGTH, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_OK, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)0u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_BAD_LENGTH, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_tau[0] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_tau[7] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_tau[0] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_tau[7] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_tau[0] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_tau[7] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_bbody[0] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_bbody[7] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_bbody[0] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_bbody[7] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_bbody[0] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_bbody[7] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_mu[0] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_mu[1] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_mu[0] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_mu[1] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_mu[0] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_mu[1] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_weights[0] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_weights[1] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_weights[0] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_weights[1] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_weights[0] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_weights[1] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_dbdt[0] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_dbdt[7] = NAN; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_dbdt[0] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_dbdt[7] = INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_dbdt[0] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
-  flux_jacobian_reset(); flux_jacobian_dbdt[7] = -INFINITY; flux_jacobian_snap();
-  expect(respect_flux_jacobian(flux_jacobian_tau, flux_jacobian_bbody, (size_t)4u, (size_t)2u, flux_jacobian_ideep, (size_t)0u, flux_jacobian_mu, flux_jacobian_weights, (size_t)2u, INT32_C(1), flux_jacobian_dbdt, flux_jacobian_out), RESPECT_ERR_NON_FINITE, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    flux_jacobian_reset(); flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, -1, -1, 0.0), RESPECT_OK, flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  }
+  { static const int want[] = {1, 1, 0, 1, 1, 0, 1};
+    for (k = 0; k < 7; k++) {
+    flux_jacobian_reset(); flux_jacobian_snap();
+    expect(flux_jacobian_call(k, -1, -1, 0.0), (respect_status)want[k], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
+  { static const int want[] = {2, 2, 0, 2};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    flux_jacobian_reset(); flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, k, -1, 0.0), (respect_status)want[k], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_jacobian_reset(); flux_jacobian_tau[pos[k]] = NF[j]; flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_jacobian_reset(); flux_jacobian_bbody[pos[k]] = NF[j]; flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_jacobian_reset(); flux_jacobian_mu[pos[k]] = NF[j]; flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_jacobian_reset(); flux_jacobian_weights[pos[k]] = NF[j]; flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 7};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    flux_jacobian_reset(); flux_jacobian_dbdt[pos[k]] = NF[j]; flux_jacobian_snap();
+    expect(flux_jacobian_call(-1, -1, -1, 0.0), (respect_status)want[j], flux_jacobian_untouched(), "respect_flux_jacobian", __LINE__);
+  } }
 }
 
 /* respect_phase_curve */
@@ -1474,43 +1206,37 @@ static int phase_curve_untouched(void) {
   ok &= untouched(phase_curve_out, 3);
   return ok;
 }
+static respect_status phase_curve_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_phase_curve(nul == 0 ? NULL : phase_curve_coef, zero == 0 ? (size_t)0 : (size_t)2u, nul == 1 ? NULL : phase_curve_xi, zero == 1 ? (size_t)0 : (size_t)3u, nul == 2 ? NULL : phase_curve_out);
+}
 static void matrix_phase_curve(void) {
-  phase_curve_reset(); phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_OK, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_snap();
-  expect(respect_phase_curve(NULL, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NULL_POINTER, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, NULL, (size_t)3u, phase_curve_out), RESPECT_ERR_NULL_POINTER, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)0u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_OK, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)0u, phase_curve_out), RESPECT_ERR_BAD_LENGTH, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_coef[0] = NAN; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_coef[4] = NAN; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_coef[0] = INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_coef[4] = INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_coef[0] = -INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_coef[4] = -INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_xi[0] = NAN; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_xi[2] = NAN; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_xi[0] = INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_xi[2] = INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_xi[0] = -INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
-  phase_curve_reset(); phase_curve_xi[2] = -INFINITY; phase_curve_snap();
-  expect(respect_phase_curve(phase_curve_coef, (size_t)2u, phase_curve_xi, (size_t)3u, phase_curve_out), RESPECT_ERR_NON_FINITE, phase_curve_untouched(), "respect_phase_curve", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    phase_curve_reset(); phase_curve_snap();
+    expect(phase_curve_call(-1, -1, -1, 0.0), RESPECT_OK, phase_curve_untouched(), "respect_phase_curve", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    phase_curve_reset(); phase_curve_snap();
+    expect(phase_curve_call(k, -1, -1, 0.0), (respect_status)want[k], phase_curve_untouched(), "respect_phase_curve", __LINE__);
+  } }
+  { static const int want[] = {0, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    phase_curve_reset(); phase_curve_snap();
+    expect(phase_curve_call(-1, k, -1, 0.0), (respect_status)want[k], phase_curve_untouched(), "respect_phase_curve", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    phase_curve_reset(); phase_curve_coef[pos[k]] = NF[j]; phase_curve_snap();
+    expect(phase_curve_call(-1, -1, -1, 0.0), (respect_status)want[j], phase_curve_untouched(), "respect_phase_curve", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    phase_curve_reset(); phase_curve_xi[pos[k]] = NF[j]; phase_curve_snap();
+    expect(phase_curve_call(-1, -1, -1, 0.0), (respect_status)want[j], phase_curve_untouched(), "respect_phase_curve", __LINE__);
+  } }
 }
 
 /* respect_longitude_map */
@@ -1531,43 +1257,37 @@ static int longitude_map_untouched(void) {
   ok &= untouched(longitude_map_out, 3);
   return ok;
 }
+static respect_status longitude_map_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_longitude_map(nul == 0 ? NULL : longitude_map_coef, zero == 0 ? (size_t)0 : (size_t)2u, nul == 1 ? NULL : longitude_map_phi, zero == 1 ? (size_t)0 : (size_t)3u, nul == 2 ? NULL : longitude_map_out);
+}
 static void matrix_longitude_map(void) {
-  longitude_map_reset(); longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_OK, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_snap();
-  expect(respect_longitude_map(NULL, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NULL_POINTER, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, NULL, (size_t)3u, longitude_map_out), RESPECT_ERR_NULL_POINTER, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)0u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_OK, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)0u, longitude_map_out), RESPECT_ERR_BAD_LENGTH, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_coef[0] = NAN; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_coef[4] = NAN; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_coef[0] = INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_coef[4] = INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_coef[0] = -INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_coef[4] = -INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_phi[0] = NAN; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_phi[2] = NAN; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_phi[0] = INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_phi[2] = INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_phi[0] = -INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
-  longitude_map_reset(); longitude_map_phi[2] = -INFINITY; longitude_map_snap();
-  expect(respect_longitude_map(longitude_map_coef, (size_t)2u, longitude_map_phi, (size_t)3u, longitude_map_out), RESPECT_ERR_NON_FINITE, longitude_map_untouched(), "respect_longitude_map", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    longitude_map_reset(); longitude_map_snap();
+    expect(longitude_map_call(-1, -1, -1, 0.0), RESPECT_OK, longitude_map_untouched(), "respect_longitude_map", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    longitude_map_reset(); longitude_map_snap();
+    expect(longitude_map_call(k, -1, -1, 0.0), (respect_status)want[k], longitude_map_untouched(), "respect_longitude_map", __LINE__);
+  } }
+  { static const int want[] = {0, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    longitude_map_reset(); longitude_map_snap();
+    expect(longitude_map_call(-1, k, -1, 0.0), (respect_status)want[k], longitude_map_untouched(), "respect_longitude_map", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    longitude_map_reset(); longitude_map_coef[pos[k]] = NF[j]; longitude_map_snap();
+    expect(longitude_map_call(-1, -1, -1, 0.0), (respect_status)want[j], longitude_map_untouched(), "respect_longitude_map", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    longitude_map_reset(); longitude_map_phi[pos[k]] = NF[j]; longitude_map_snap();
+    expect(longitude_map_call(-1, -1, -1, 0.0), (respect_status)want[j], longitude_map_untouched(), "respect_longitude_map", __LINE__);
+  } }
 }
 
 /* respect_map_sigma */
@@ -1588,43 +1308,37 @@ static int map_sigma_untouched(void) {
   ok &= untouched(map_sigma_out, 2);
   return ok;
 }
+static respect_status map_sigma_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_map_sigma(nul == 0 ? NULL : map_sigma_cov, zero == 0 ? (size_t)0 : (size_t)1u, nul == 1 ? NULL : map_sigma_phi, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : map_sigma_out);
+}
 static void matrix_map_sigma(void) {
-  map_sigma_reset(); map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_OK, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_snap();
-  expect(respect_map_sigma(NULL, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NULL_POINTER, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, NULL, (size_t)2u, map_sigma_out), RESPECT_ERR_NULL_POINTER, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, NULL), RESPECT_ERR_NULL_POINTER, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)0u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_OK, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)0u, map_sigma_out), RESPECT_ERR_BAD_LENGTH, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_cov[0] = NAN; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_cov[8] = NAN; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_cov[0] = INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_cov[8] = INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_cov[0] = -INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_cov[8] = -INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_phi[0] = NAN; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_phi[1] = NAN; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_phi[0] = INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_phi[1] = INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_phi[0] = -INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
-  map_sigma_reset(); map_sigma_phi[1] = -INFINITY; map_sigma_snap();
-  expect(respect_map_sigma(map_sigma_cov, (size_t)1u, map_sigma_phi, (size_t)2u, map_sigma_out), RESPECT_ERR_NON_FINITE, map_sigma_untouched(), "respect_map_sigma", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    map_sigma_reset(); map_sigma_snap();
+    expect(map_sigma_call(-1, -1, -1, 0.0), RESPECT_OK, map_sigma_untouched(), "respect_map_sigma", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    map_sigma_reset(); map_sigma_snap();
+    expect(map_sigma_call(k, -1, -1, 0.0), (respect_status)want[k], map_sigma_untouched(), "respect_map_sigma", __LINE__);
+  } }
+  { static const int want[] = {0, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    map_sigma_reset(); map_sigma_snap();
+    expect(map_sigma_call(-1, k, -1, 0.0), (respect_status)want[k], map_sigma_untouched(), "respect_map_sigma", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 8};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_sigma_reset(); map_sigma_cov[pos[k]] = NF[j]; map_sigma_snap();
+    expect(map_sigma_call(-1, -1, -1, 0.0), (respect_status)want[j], map_sigma_untouched(), "respect_map_sigma", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_sigma_reset(); map_sigma_phi[pos[k]] = NF[j]; map_sigma_snap();
+    expect(map_sigma_call(-1, -1, -1, 0.0), (respect_status)want[j], map_sigma_untouched(), "respect_map_sigma", __LINE__);
+  } }
 }
 
 /* respect_map_sigma_diag */
@@ -1645,43 +1359,37 @@ static int map_sigma_diag_untouched(void) {
   ok &= untouched(map_sigma_diag_out, 2);
   return ok;
 }
+static respect_status map_sigma_diag_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_map_sigma_diag(nul == 0 ? NULL : map_sigma_diag_sigma, zero == 0 ? (size_t)0 : (size_t)1u, nul == 1 ? NULL : map_sigma_diag_phi, zero == 1 ? (size_t)0 : (size_t)2u, nul == 2 ? NULL : map_sigma_diag_out);
+}
 static void matrix_map_sigma_diag(void) {
-  map_sigma_diag_reset(); map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_OK, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(NULL, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NULL_POINTER, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, NULL, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NULL_POINTER, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, NULL), RESPECT_ERR_NULL_POINTER, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)0u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_OK, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)0u, map_sigma_diag_out), RESPECT_ERR_BAD_LENGTH, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_sigma[0] = NAN; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_sigma[2] = NAN; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_sigma[0] = INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_sigma[2] = INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_sigma[0] = -INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_sigma[2] = -INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_phi[0] = NAN; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_phi[1] = NAN; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_phi[0] = INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_phi[1] = INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_phi[0] = -INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
-  map_sigma_diag_reset(); map_sigma_diag_phi[1] = -INFINITY; map_sigma_diag_snap();
-  expect(respect_map_sigma_diag(map_sigma_diag_sigma, (size_t)1u, map_sigma_diag_phi, (size_t)2u, map_sigma_diag_out), RESPECT_ERR_NON_FINITE, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    map_sigma_diag_reset(); map_sigma_diag_snap();
+    expect(map_sigma_diag_call(-1, -1, -1, 0.0), RESPECT_OK, map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    map_sigma_diag_reset(); map_sigma_diag_snap();
+    expect(map_sigma_diag_call(k, -1, -1, 0.0), (respect_status)want[k], map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
+  } }
+  { static const int want[] = {0, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    map_sigma_diag_reset(); map_sigma_diag_snap();
+    expect(map_sigma_diag_call(-1, k, -1, 0.0), (respect_status)want[k], map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_sigma_diag_reset(); map_sigma_diag_sigma[pos[k]] = NF[j]; map_sigma_diag_snap();
+    expect(map_sigma_diag_call(-1, -1, -1, 0.0), (respect_status)want[j], map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_sigma_diag_reset(); map_sigma_diag_phi[pos[k]] = NF[j]; map_sigma_diag_snap();
+    expect(map_sigma_diag_call(-1, -1, -1, 0.0), (respect_status)want[j], map_sigma_diag_untouched(), "respect_map_sigma_diag", __LINE__);
+  } }
 }
 
 /* respect_map_difference */
@@ -1711,59 +1419,42 @@ static int map_difference_untouched(void) {
   ok &= untouched(map_difference_sigma_big_delta, 2);
   return ok;
 }
+static respect_status map_difference_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_map_difference(nul == 0 ? NULL : map_difference_coef, nul == 1 ? NULL : map_difference_cov, zero == 0 ? (size_t)0 : (size_t)1u, nul == 2 ? NULL : map_difference_phi, zero == 1 ? (size_t)0 : (size_t)2u, nul == 3 ? NULL : map_difference_delta, nul == 4 ? NULL : map_difference_sigma_delta, nul == 5 ? NULL : map_difference_sigma_big_delta);
+}
 static void matrix_map_difference(void) {
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_OK, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(NULL, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NULL_POINTER, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, NULL, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NULL_POINTER, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, NULL, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NULL_POINTER, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, NULL, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NULL_POINTER, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, NULL, map_difference_sigma_big_delta), RESPECT_ERR_NULL_POINTER, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, NULL), RESPECT_ERR_NULL_POINTER, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)0u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_BAD_LENGTH, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_coef[0] = NAN; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_coef[2] = NAN; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_coef[0] = INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_coef[2] = INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_coef[0] = -INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_coef[2] = -INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_cov[0] = NAN; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_cov[8] = NAN; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_cov[0] = INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_cov[8] = INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_cov[0] = -INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_cov[8] = -INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_phi[0] = NAN; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_phi[1] = NAN; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_phi[0] = INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_phi[1] = INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_phi[0] = -INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
-  map_difference_reset(); map_difference_phi[1] = -INFINITY; map_difference_snap();
-  expect(respect_map_difference(map_difference_coef, map_difference_cov, (size_t)1u, map_difference_phi, (size_t)2u, map_difference_delta, map_difference_sigma_delta, map_difference_sigma_big_delta), RESPECT_ERR_NON_FINITE, map_difference_untouched(), "respect_map_difference", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    map_difference_reset(); map_difference_snap();
+    expect(map_difference_call(-1, -1, -1, 0.0), RESPECT_OK, map_difference_untouched(), "respect_map_difference", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1, 1};
+    for (k = 0; k < 6; k++) {
+    map_difference_reset(); map_difference_snap();
+    expect(map_difference_call(k, -1, -1, 0.0), (respect_status)want[k], map_difference_untouched(), "respect_map_difference", __LINE__);
+  } }
+  { static const int want[] = {-1, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    map_difference_reset(); map_difference_snap();
+    expect(map_difference_call(-1, k, -1, 0.0), (respect_status)want[k], map_difference_untouched(), "respect_map_difference", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_difference_reset(); map_difference_coef[pos[k]] = NF[j]; map_difference_snap();
+    expect(map_difference_call(-1, -1, -1, 0.0), (respect_status)want[j], map_difference_untouched(), "respect_map_difference", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 8};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_difference_reset(); map_difference_cov[pos[k]] = NF[j]; map_difference_snap();
+    expect(map_difference_call(-1, -1, -1, 0.0), (respect_status)want[j], map_difference_untouched(), "respect_map_difference", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_difference_reset(); map_difference_phi[pos[k]] = NF[j]; map_difference_snap();
+    expect(map_difference_call(-1, -1, -1, 0.0), (respect_status)want[j], map_difference_untouched(), "respect_map_difference", __LINE__);
+  } }
 }
 
 /* respect_fourier_fit */
@@ -1793,59 +1484,42 @@ static int fourier_fit_untouched(void) {
   ok &= untouched(fourier_fit_chi2, 1);
   return ok;
 }
+static respect_status fourier_fit_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_fourier_fit(nul == 0 ? NULL : fourier_fit_xi, nul == 1 ? NULL : fourier_fit_y, nul == 2 ? NULL : fourier_fit_sigma, zero == 0 ? (size_t)0 : (size_t)15u, zero == 1 ? (size_t)0 : (size_t)2u, nul == 3 ? NULL : fourier_fit_coef, nul == 4 ? NULL : fourier_fit_cov, nul == 5 ? NULL : fourier_fit_chi2);
+}
 static void matrix_fourier_fit(void) {
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_OK, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(NULL, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NULL_POINTER, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, NULL, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NULL_POINTER, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, NULL, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NULL_POINTER, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, NULL, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NULL_POINTER, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, NULL, fourier_fit_chi2), RESPECT_OK, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, NULL), RESPECT_OK, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)0u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_BAD_LENGTH, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_xi[0] = NAN; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_xi[14] = NAN; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_xi[0] = INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_xi[14] = INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_xi[0] = -INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_xi[14] = -INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_y[0] = NAN; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_y[14] = NAN; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_y[0] = INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_y[14] = INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_y[0] = -INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_y[14] = -INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_sigma[0] = NAN; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_sigma[14] = NAN; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_sigma[0] = INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_sigma[14] = INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_sigma[0] = -INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
-  fourier_fit_reset(); fourier_fit_sigma[14] = -INFINITY; fourier_fit_snap();
-  expect(respect_fourier_fit(fourier_fit_xi, fourier_fit_y, fourier_fit_sigma, (size_t)15u, (size_t)2u, fourier_fit_coef, fourier_fit_cov, fourier_fit_chi2), RESPECT_ERR_NON_FINITE, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    fourier_fit_reset(); fourier_fit_snap();
+    expect(fourier_fit_call(-1, -1, -1, 0.0), RESPECT_OK, fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 0, 0};
+    for (k = 0; k < 6; k++) {
+    fourier_fit_reset(); fourier_fit_snap();
+    expect(fourier_fit_call(k, -1, -1, 0.0), (respect_status)want[k], fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  } }
+  { static const int want[] = {2, -1};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    fourier_fit_reset(); fourier_fit_snap();
+    expect(fourier_fit_call(-1, k, -1, 0.0), (respect_status)want[k], fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    fourier_fit_reset(); fourier_fit_xi[pos[k]] = NF[j]; fourier_fit_snap();
+    expect(fourier_fit_call(-1, -1, -1, 0.0), (respect_status)want[j], fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    fourier_fit_reset(); fourier_fit_y[pos[k]] = NF[j]; fourier_fit_snap();
+    expect(fourier_fit_call(-1, -1, -1, 0.0), (respect_status)want[j], fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    fourier_fit_reset(); fourier_fit_sigma[pos[k]] = NF[j]; fourier_fit_snap();
+    expect(fourier_fit_call(-1, -1, -1, 0.0), (respect_status)want[j], fourier_fit_untouched(), "respect_fourier_fit", __LINE__);
+  } }
 }
 
 /* respect_select_order */
@@ -1875,61 +1549,42 @@ static int select_order_untouched(void) {
   ok &= untouched(select_order_aic, 1);
   return ok;
 }
+static respect_status select_order_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_select_order(nul == 0 ? NULL : select_order_xi, nul == 1 ? NULL : select_order_y, nul == 2 ? NULL : select_order_sigma, zero == 0 ? (size_t)0 : (size_t)15u, zero == 1 ? (size_t)0 : (size_t)3u, INT32_C(0), nul == 3 ? NULL : select_order_best_order, nul == 4 ? NULL : select_order_bic, nul == 5 ? NULL : select_order_aic);
+}
 static void matrix_select_order(void) {
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_OK, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(NULL, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NULL_POINTER, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, NULL, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NULL_POINTER, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, NULL, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NULL_POINTER, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), NULL, select_order_bic, select_order_aic), RESPECT_ERR_NULL_POINTER, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, NULL, select_order_aic), RESPECT_OK, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, NULL), RESPECT_OK, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)0u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_BAD_LENGTH, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)0u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_BAD_LENGTH, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_xi[0] = NAN; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_xi[14] = NAN; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_xi[0] = INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_xi[14] = INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_xi[0] = -INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_xi[14] = -INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_y[0] = NAN; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_y[14] = NAN; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_y[0] = INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_y[14] = INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_y[0] = -INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_y[14] = -INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_sigma[0] = NAN; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_sigma[14] = NAN; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_sigma[0] = INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_sigma[14] = INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_sigma[0] = -INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
-  select_order_reset(); select_order_sigma[14] = -INFINITY; select_order_snap();
-  expect(respect_select_order(select_order_xi, select_order_y, select_order_sigma, (size_t)15u, (size_t)3u, INT32_C(0), select_order_best_order, select_order_bic, select_order_aic), RESPECT_ERR_NON_FINITE, select_order_untouched(), "respect_select_order", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    select_order_reset(); select_order_snap();
+    expect(select_order_call(-1, -1, -1, 0.0), RESPECT_OK, select_order_untouched(), "respect_select_order", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 0, 0};
+    for (k = 0; k < 6; k++) {
+    select_order_reset(); select_order_snap();
+    expect(select_order_call(k, -1, -1, 0.0), (respect_status)want[k], select_order_untouched(), "respect_select_order", __LINE__);
+  } }
+  { static const int want[] = {2, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    select_order_reset(); select_order_snap();
+    expect(select_order_call(-1, k, -1, 0.0), (respect_status)want[k], select_order_untouched(), "respect_select_order", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    select_order_reset(); select_order_xi[pos[k]] = NF[j]; select_order_snap();
+    expect(select_order_call(-1, -1, -1, 0.0), (respect_status)want[j], select_order_untouched(), "respect_select_order", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    select_order_reset(); select_order_y[pos[k]] = NF[j]; select_order_snap();
+    expect(select_order_call(-1, -1, -1, 0.0), (respect_status)want[j], select_order_untouched(), "respect_select_order", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    select_order_reset(); select_order_sigma[pos[k]] = NF[j]; select_order_snap();
+    expect(select_order_call(-1, -1, -1, 0.0), (respect_status)want[j], select_order_untouched(), "respect_select_order", __LINE__);
+  } }
 }
 
 /* respect_stevenson2014_to_fourier */
@@ -1953,47 +1608,37 @@ static int stevenson2014_to_fourier_untouched(void) {
   ok &= untouched(stevenson2014_to_fourier_cov, 9);
   return ok;
 }
+static respect_status stevenson2014_to_fourier_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_stevenson2014_to_fourier(nul == 0 ? NULL : stevenson2014_to_fourier_params, nul == 1 ? NULL : stevenson2014_to_fourier_sigma, sc == 0 ? v : 0.813475, nul == 2 ? NULL : stevenson2014_to_fourier_coef, nul == 3 ? NULL : stevenson2014_to_fourier_cov);
+}
 static void matrix_stevenson2014_to_fourier(void) {
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_OK, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(NULL, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NULL_POINTER, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, NULL, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NULL_POINTER, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, NULL, stevenson2014_to_fourier_cov), RESPECT_ERR_NULL_POINTER, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, NULL), RESPECT_ERR_NULL_POINTER, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[0] = NAN; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[2] = NAN; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[0] = INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[2] = INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[0] = -INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[2] = -INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[0] = NAN; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[2] = NAN; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[0] = INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[2] = INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[0] = -INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[2] = -INFINITY; stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, 0.813475, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, NAN, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, INFINITY, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
-  stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
-  expect(respect_stevenson2014_to_fourier(stevenson2014_to_fourier_params, stevenson2014_to_fourier_sigma, -INFINITY, stevenson2014_to_fourier_coef, stevenson2014_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
+    expect(stevenson2014_to_fourier_call(-1, -1, -1, 0.0), RESPECT_OK, stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1};
+    for (k = 0; k < 4; k++) {
+    stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
+    expect(stevenson2014_to_fourier_call(k, -1, -1, 0.0), (respect_status)want[k], stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
+  } }
+  { static const int want[1][3] = {{3, 3, 3}};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_snap();
+    expect(stevenson2014_to_fourier_call(-1, -1, k, NF[j]), (respect_status)want[k][j], stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_params[pos[k]] = NF[j]; stevenson2014_to_fourier_snap();
+    expect(stevenson2014_to_fourier_call(-1, -1, -1, 0.0), (respect_status)want[j], stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    stevenson2014_to_fourier_reset(); stevenson2014_to_fourier_sigma[pos[k]] = NF[j]; stevenson2014_to_fourier_snap();
+    expect(stevenson2014_to_fourier_call(-1, -1, -1, 0.0), (respect_status)want[j], stevenson2014_to_fourier_untouched(), "respect_stevenson2014_to_fourier", __LINE__);
+  } }
 }
 
 /* respect_stevenson2017_to_fourier */
@@ -2017,53 +1662,37 @@ static int stevenson2017_to_fourier_untouched(void) {
   ok &= untouched(stevenson2017_to_fourier_cov, 25);
   return ok;
 }
+static respect_status stevenson2017_to_fourier_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_stevenson2017_to_fourier(nul == 0 ? NULL : stevenson2017_to_fourier_params, nul == 1 ? NULL : stevenson2017_to_fourier_sigma, sc == 0 ? v : 0.813475, sc == 1 ? v : 0.0, nul == 2 ? NULL : stevenson2017_to_fourier_coef, nul == 3 ? NULL : stevenson2017_to_fourier_cov);
+}
 static void matrix_stevenson2017_to_fourier(void) {
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_OK, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(NULL, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NULL_POINTER, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, NULL, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NULL_POINTER, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, NULL, stevenson2017_to_fourier_cov), RESPECT_ERR_NULL_POINTER, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, NULL), RESPECT_ERR_NULL_POINTER, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[0] = NAN; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[4] = NAN; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[0] = INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[4] = INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[0] = -INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[4] = -INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[0] = NAN; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[4] = NAN; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[0] = INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[4] = INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[0] = -INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[4] = -INFINITY; stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, NAN, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, INFINITY, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, -INFINITY, 0.0, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, NAN, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, INFINITY, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
-  stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
-  expect(respect_stevenson2017_to_fourier(stevenson2017_to_fourier_params, stevenson2017_to_fourier_sigma, 0.813475, -INFINITY, stevenson2017_to_fourier_coef, stevenson2017_to_fourier_cov), RESPECT_ERR_NON_FINITE, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
+    expect(stevenson2017_to_fourier_call(-1, -1, -1, 0.0), RESPECT_OK, stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1};
+    for (k = 0; k < 4; k++) {
+    stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
+    expect(stevenson2017_to_fourier_call(k, -1, -1, 0.0), (respect_status)want[k], stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
+  } }
+  { static const int want[2][3] = {{3, 3, 3}, {3, 3, 3}};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_snap();
+    expect(stevenson2017_to_fourier_call(-1, -1, k, NF[j]), (respect_status)want[k][j], stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_params[pos[k]] = NF[j]; stevenson2017_to_fourier_snap();
+    expect(stevenson2017_to_fourier_call(-1, -1, -1, 0.0), (respect_status)want[j], stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    stevenson2017_to_fourier_reset(); stevenson2017_to_fourier_sigma[pos[k]] = NF[j]; stevenson2017_to_fourier_snap();
+    expect(stevenson2017_to_fourier_call(-1, -1, -1, 0.0), (respect_status)want[j], stevenson2017_to_fourier_untouched(), "respect_stevenson2017_to_fourier", __LINE__);
+  } }
 }
 
 /* respect_resolve_spectra */
@@ -2093,75 +1722,47 @@ static int resolve_spectra_untouched(void) {
   ok &= untouched(resolve_spectra_resolved_err, 4);
   return ok;
 }
+static respect_status resolve_spectra_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_resolve_spectra(nul == 0 ? NULL : resolve_spectra_phase, zero == 0 ? (size_t)0 : (size_t)15u, nul == 1 ? NULL : resolve_spectra_flux, nul == 2 ? NULL : resolve_spectra_flux_err, zero == 1 ? (size_t)0 : (size_t)2u, zero == 2 ? (size_t)0 : (size_t)2u, nul == 3 ? NULL : resolve_spectra_out_phase, zero == 3 ? (size_t)0 : (size_t)2u, nul == 4 ? NULL : resolve_spectra_resolved, nul == 5 ? NULL : resolve_spectra_resolved_err);
+}
 static void matrix_resolve_spectra(void) {
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_OK, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(NULL, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NULL_POINTER, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, NULL, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NULL_POINTER, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, NULL, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NULL_POINTER, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, NULL, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NULL_POINTER, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, NULL, resolve_spectra_resolved_err), RESPECT_ERR_NULL_POINTER, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, NULL), RESPECT_ERR_NULL_POINTER, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)0u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_BAD_LENGTH, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)0u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_BAD_LENGTH, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)0u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_BAD_LENGTH, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_phase[0] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_phase[14] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_phase[0] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_phase[14] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_phase[0] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_phase[14] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux[0] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux[29] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux[0] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux[29] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux[0] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux[29] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux_err[0] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux_err[29] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux_err[0] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux_err[29] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux_err[0] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_flux_err[29] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_out_phase[0] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_out_phase[1] = NAN; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_out_phase[0] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_out_phase[1] = INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_out_phase[0] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
-  resolve_spectra_reset(); resolve_spectra_out_phase[1] = -INFINITY; resolve_spectra_snap();
-  expect(respect_resolve_spectra(resolve_spectra_phase, (size_t)15u, resolve_spectra_flux, resolve_spectra_flux_err, (size_t)2u, (size_t)2u, resolve_spectra_out_phase, (size_t)2u, resolve_spectra_resolved, resolve_spectra_resolved_err), RESPECT_ERR_NON_FINITE, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    resolve_spectra_reset(); resolve_spectra_snap();
+    expect(resolve_spectra_call(-1, -1, -1, 0.0), RESPECT_OK, resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1, 1};
+    for (k = 0; k < 6; k++) {
+    resolve_spectra_reset(); resolve_spectra_snap();
+    expect(resolve_spectra_call(k, -1, -1, 0.0), (respect_status)want[k], resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  } }
+  { static const int want[] = {2, 2, -1, 2};
+    for (k = 0; k < 4; k++) { if (want[k] < 0) continue;
+    resolve_spectra_reset(); resolve_spectra_snap();
+    expect(resolve_spectra_call(-1, k, -1, 0.0), (respect_status)want[k], resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 14};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    resolve_spectra_reset(); resolve_spectra_phase[pos[k]] = NF[j]; resolve_spectra_snap();
+    expect(resolve_spectra_call(-1, -1, -1, 0.0), (respect_status)want[j], resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 29};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    resolve_spectra_reset(); resolve_spectra_flux[pos[k]] = NF[j]; resolve_spectra_snap();
+    expect(resolve_spectra_call(-1, -1, -1, 0.0), (respect_status)want[j], resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 29};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    resolve_spectra_reset(); resolve_spectra_flux_err[pos[k]] = NF[j]; resolve_spectra_snap();
+    expect(resolve_spectra_call(-1, -1, -1, 0.0), (respect_status)want[j], resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    resolve_spectra_reset(); resolve_spectra_out_phase[pos[k]] = NF[j]; resolve_spectra_snap();
+    expect(resolve_spectra_call(-1, -1, -1, 0.0), (respect_status)want[j], resolve_spectra_untouched(), "respect_resolve_spectra", __LINE__);
+  } }
 }
 
 /* respect_map_minimum */
@@ -2182,27 +1783,32 @@ static int map_minimum_untouched(void) {
   ok &= untouched(map_minimum_j_min, 1);
   return ok;
 }
+static respect_status map_minimum_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_map_minimum(nul == 0 ? NULL : map_minimum_coef, zero == 0 ? (size_t)0 : (size_t)2u, nul == 1 ? NULL : map_minimum_phi_min, nul == 2 ? NULL : map_minimum_j_min);
+}
 static void matrix_map_minimum(void) {
-  map_minimum_reset(); map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_OK, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_snap();
-  expect(respect_map_minimum(NULL, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NULL_POINTER, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, NULL, map_minimum_j_min), RESPECT_ERR_NULL_POINTER, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, NULL), RESPECT_ERR_NULL_POINTER, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_coef[0] = NAN; map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NON_FINITE, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_coef[4] = NAN; map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NON_FINITE, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_coef[0] = INFINITY; map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NON_FINITE, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_coef[4] = INFINITY; map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NON_FINITE, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_coef[0] = -INFINITY; map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NON_FINITE, map_minimum_untouched(), "respect_map_minimum", __LINE__);
-  map_minimum_reset(); map_minimum_coef[4] = -INFINITY; map_minimum_snap();
-  expect(respect_map_minimum(map_minimum_coef, (size_t)2u, map_minimum_phi_min, map_minimum_j_min), RESPECT_ERR_NON_FINITE, map_minimum_untouched(), "respect_map_minimum", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    map_minimum_reset(); map_minimum_snap();
+    expect(map_minimum_call(-1, -1, -1, 0.0), RESPECT_OK, map_minimum_untouched(), "respect_map_minimum", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    map_minimum_reset(); map_minimum_snap();
+    expect(map_minimum_call(k, -1, -1, 0.0), (respect_status)want[k], map_minimum_untouched(), "respect_map_minimum", __LINE__);
+  } }
+  { static const int want[] = {-1};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    map_minimum_reset(); map_minimum_snap();
+    expect(map_minimum_call(-1, k, -1, 0.0), (respect_status)want[k], map_minimum_untouched(), "respect_map_minimum", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    map_minimum_reset(); map_minimum_coef[pos[k]] = NF[j]; map_minimum_snap();
+    expect(map_minimum_call(-1, -1, -1, 0.0), (respect_status)want[j], map_minimum_untouched(), "respect_map_minimum", __LINE__);
+  } }
 }
 
 /* respect_montecarlo_map */
@@ -2238,73 +1844,47 @@ static int montecarlo_map_untouched(void) {
   ok &= untouched(montecarlo_map_pct, 2);
   return ok;
 }
+static respect_status montecarlo_map_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_montecarlo_map(nul == 0 ? NULL : montecarlo_map_coef, nul == 1 ? NULL : montecarlo_map_cov, zero == 0 ? (size_t)0 : (size_t)1u, zero == 1 ? (size_t)0 : (size_t)1u, nul == 2 ? NULL : montecarlo_map_phi, zero == 2 ? (size_t)0 : (size_t)2u, zero == 3 ? (size_t)0 : (size_t)50u, UINT64_C(7), nul == 3 ? NULL : montecarlo_map_percentiles, zero == 4 ? (size_t)0 : (size_t)1u, nul == 4 ? NULL : montecarlo_map_scratch, zero == 5 ? (size_t)0 : (size_t)100u, nul == 5 ? NULL : montecarlo_map_mean, nul == 6 ? NULL : montecarlo_map_stddev, nul == 7 ? NULL : montecarlo_map_pct);
+}
 static void matrix_montecarlo_map(void) {
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_OK, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(NULL, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, NULL, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, NULL, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), NULL, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, NULL, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, NULL, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, NULL, montecarlo_map_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, NULL), RESPECT_ERR_NULL_POINTER, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)0u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)0u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)0u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_coef[0] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_coef[2] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_coef[0] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_coef[2] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_coef[0] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_coef[2] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_cov[0] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_cov[8] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_cov[0] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_cov[8] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_cov[0] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_cov[8] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_phi[0] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_phi[1] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_phi[0] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_phi[1] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_phi[0] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_phi[1] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_percentiles[0] = NAN; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_percentiles[0] = INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
-  montecarlo_map_reset(); montecarlo_map_percentiles[0] = -INFINITY; montecarlo_map_snap();
-  expect(respect_montecarlo_map(montecarlo_map_coef, montecarlo_map_cov, (size_t)1u, (size_t)1u, montecarlo_map_phi, (size_t)2u, (size_t)50u, UINT64_C(7), montecarlo_map_percentiles, (size_t)1u, montecarlo_map_scratch, (size_t)100u, montecarlo_map_mean, montecarlo_map_stddev, montecarlo_map_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    montecarlo_map_reset(); montecarlo_map_snap();
+    expect(montecarlo_map_call(-1, -1, -1, 0.0), RESPECT_OK, montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1, 1, 1, 1};
+    for (k = 0; k < 8; k++) {
+    montecarlo_map_reset(); montecarlo_map_snap();
+    expect(montecarlo_map_call(k, -1, -1, 0.0), (respect_status)want[k], montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  } }
+  { static const int want[] = {2, -1, 2, -1, -1, 2};
+    for (k = 0; k < 6; k++) { if (want[k] < 0) continue;
+    montecarlo_map_reset(); montecarlo_map_snap();
+    expect(montecarlo_map_call(-1, k, -1, 0.0), (respect_status)want[k], montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_reset(); montecarlo_map_coef[pos[k]] = NF[j]; montecarlo_map_snap();
+    expect(montecarlo_map_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 8};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_reset(); montecarlo_map_cov[pos[k]] = NF[j]; montecarlo_map_snap();
+    expect(montecarlo_map_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_reset(); montecarlo_map_phi[pos[k]] = NF[j]; montecarlo_map_snap();
+    expect(montecarlo_map_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_reset(); montecarlo_map_percentiles[pos[k]] = NF[j]; montecarlo_map_snap();
+    expect(montecarlo_map_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_untouched(), "respect_montecarlo_map", __LINE__);
+  } }
 }
 
 /* respect_nonnegative_fraction */
@@ -2325,41 +1905,37 @@ static int nonnegative_fraction_untouched(void) {
   ok &= untouched(nonnegative_fraction_out, 1);
   return ok;
 }
+static respect_status nonnegative_fraction_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_nonnegative_fraction(nul == 0 ? NULL : nonnegative_fraction_coef, nul == 1 ? NULL : nonnegative_fraction_cov, zero == 0 ? (size_t)0 : (size_t)1u, zero == 1 ? (size_t)0 : (size_t)1u, zero == 2 ? (size_t)0 : (size_t)50u, UINT64_C(7), nul == 2 ? NULL : nonnegative_fraction_out);
+}
 static void matrix_nonnegative_fraction(void) {
-  nonnegative_fraction_reset(); nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_OK, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(NULL, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NULL_POINTER, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, NULL, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NULL_POINTER, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), NULL), RESPECT_ERR_NULL_POINTER, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)0u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_BAD_LENGTH, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_coef[0] = NAN; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_coef[2] = NAN; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_coef[0] = INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_coef[2] = INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_coef[0] = -INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_coef[2] = -INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_cov[0] = NAN; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_cov[8] = NAN; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_cov[0] = INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_cov[8] = INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_cov[0] = -INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
-  nonnegative_fraction_reset(); nonnegative_fraction_cov[8] = -INFINITY; nonnegative_fraction_snap();
-  expect(respect_nonnegative_fraction(nonnegative_fraction_coef, nonnegative_fraction_cov, (size_t)1u, (size_t)1u, (size_t)50u, UINT64_C(7), nonnegative_fraction_out), RESPECT_ERR_NON_FINITE, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    nonnegative_fraction_reset(); nonnegative_fraction_snap();
+    expect(nonnegative_fraction_call(-1, -1, -1, 0.0), RESPECT_OK, nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    nonnegative_fraction_reset(); nonnegative_fraction_snap();
+    expect(nonnegative_fraction_call(k, -1, -1, 0.0), (respect_status)want[k], nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
+  } }
+  { static const int want[] = {2, -1, -1};
+    for (k = 0; k < 3; k++) { if (want[k] < 0) continue;
+    nonnegative_fraction_reset(); nonnegative_fraction_snap();
+    expect(nonnegative_fraction_call(-1, k, -1, 0.0), (respect_status)want[k], nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    nonnegative_fraction_reset(); nonnegative_fraction_coef[pos[k]] = NF[j]; nonnegative_fraction_snap();
+    expect(nonnegative_fraction_call(-1, -1, -1, 0.0), (respect_status)want[j], nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 8};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    nonnegative_fraction_reset(); nonnegative_fraction_cov[pos[k]] = NF[j]; nonnegative_fraction_snap();
+    expect(nonnegative_fraction_call(-1, -1, -1, 0.0), (respect_status)want[j], nonnegative_fraction_untouched(), "respect_nonnegative_fraction", __LINE__);
+  } }
 }
 
 /* respect_montecarlo_map_stevenson2017 */
@@ -2395,85 +1971,52 @@ static int montecarlo_map_stevenson2017_untouched(void) {
   ok &= untouched(montecarlo_map_stevenson2017_pct, 2);
   return ok;
 }
+static respect_status montecarlo_map_stevenson2017_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_montecarlo_map_stevenson2017(nul == 0 ? NULL : montecarlo_map_stevenson2017_params, nul == 1 ? NULL : montecarlo_map_stevenson2017_sigma, zero == 0 ? (size_t)0 : (size_t)1u, sc == 0 ? v : 0.813475, sc == 1 ? v : 0.0, nul == 2 ? NULL : montecarlo_map_stevenson2017_phi, zero == 1 ? (size_t)0 : (size_t)2u, zero == 2 ? (size_t)0 : (size_t)50u, UINT64_C(3), nul == 3 ? NULL : montecarlo_map_stevenson2017_percentiles, zero == 3 ? (size_t)0 : (size_t)1u, nul == 4 ? NULL : montecarlo_map_stevenson2017_scratch, zero == 4 ? (size_t)0 : (size_t)100u, nul == 5 ? NULL : montecarlo_map_stevenson2017_mean, nul == 6 ? NULL : montecarlo_map_stevenson2017_stddev, nul == 7 ? NULL : montecarlo_map_stevenson2017_pct);
+}
 static void matrix_montecarlo_map_stevenson2017(void) {
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_OK, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(NULL, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, NULL, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, NULL, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), NULL, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, NULL, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, NULL, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, NULL, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, NULL), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)0u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)0u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)0u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[0] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[4] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[0] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[4] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[0] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[4] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[0] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[4] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[0] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[4] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[0] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[4] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, NAN, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, INFINITY, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, -INFINITY, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, NAN, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, INFINITY, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, -INFINITY, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[0] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[1] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[0] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[1] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[0] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[1] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_percentiles[0] = NAN; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_percentiles[0] = INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
-  montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_percentiles[0] = -INFINITY; montecarlo_map_stevenson2017_snap();
-  expect(respect_montecarlo_map_stevenson2017(montecarlo_map_stevenson2017_params, montecarlo_map_stevenson2017_sigma, (size_t)1u, 0.813475, 0.0, montecarlo_map_stevenson2017_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2017_percentiles, (size_t)1u, montecarlo_map_stevenson2017_scratch, (size_t)100u, montecarlo_map_stevenson2017_mean, montecarlo_map_stevenson2017_stddev, montecarlo_map_stevenson2017_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, -1, -1, 0.0), RESPECT_OK, montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1, 1, 1, 1};
+    for (k = 0; k < 8; k++) {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(k, -1, -1, 0.0), (respect_status)want[k], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
+  { static const int want[] = {2, 2, -1, -1, 2};
+    for (k = 0; k < 5; k++) { if (want[k] < 0) continue;
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, k, -1, 0.0), (respect_status)want[k], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
+  { static const int want[2][3] = {{3, 3, 3}, {3, 3, 3}};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, -1, k, NF[j]), (respect_status)want[k][j], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_params[pos[k]] = NF[j]; montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 4};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_sigma[pos[k]] = NF[j]; montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_phi[pos[k]] = NF[j]; montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2017_reset(); montecarlo_map_stevenson2017_percentiles[pos[k]] = NF[j]; montecarlo_map_stevenson2017_snap();
+    expect(montecarlo_map_stevenson2017_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2017_untouched(), "respect_montecarlo_map_stevenson2017", __LINE__);
+  } }
 }
 
 /* respect_montecarlo_map_stevenson2014 */
@@ -2509,79 +2052,52 @@ static int montecarlo_map_stevenson2014_untouched(void) {
   ok &= untouched(montecarlo_map_stevenson2014_pct, 2);
   return ok;
 }
+static respect_status montecarlo_map_stevenson2014_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_montecarlo_map_stevenson2014(nul == 0 ? NULL : montecarlo_map_stevenson2014_params, nul == 1 ? NULL : montecarlo_map_stevenson2014_sigma, zero == 0 ? (size_t)0 : (size_t)1u, sc == 0 ? v : 0.813475, nul == 2 ? NULL : montecarlo_map_stevenson2014_phi, zero == 1 ? (size_t)0 : (size_t)2u, zero == 2 ? (size_t)0 : (size_t)50u, UINT64_C(3), nul == 3 ? NULL : montecarlo_map_stevenson2014_percentiles, zero == 3 ? (size_t)0 : (size_t)1u, nul == 4 ? NULL : montecarlo_map_stevenson2014_scratch, zero == 4 ? (size_t)0 : (size_t)100u, nul == 5 ? NULL : montecarlo_map_stevenson2014_mean, nul == 6 ? NULL : montecarlo_map_stevenson2014_stddev, nul == 7 ? NULL : montecarlo_map_stevenson2014_pct);
+}
 static void matrix_montecarlo_map_stevenson2014(void) {
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_OK, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(NULL, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, NULL, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, NULL, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), NULL, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, NULL, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, NULL, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, NULL, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, NULL), RESPECT_ERR_NULL_POINTER, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)0u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)0u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)0u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_BAD_LENGTH, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[0] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[2] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[0] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[2] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[0] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[2] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[0] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[2] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[0] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[2] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[0] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[2] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, NAN, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, INFINITY, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, -INFINITY, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[0] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[1] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[0] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[1] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[0] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[1] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_percentiles[0] = NAN; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_percentiles[0] = INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
-  montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_percentiles[0] = -INFINITY; montecarlo_map_stevenson2014_snap();
-  expect(respect_montecarlo_map_stevenson2014(montecarlo_map_stevenson2014_params, montecarlo_map_stevenson2014_sigma, (size_t)1u, 0.813475, montecarlo_map_stevenson2014_phi, (size_t)2u, (size_t)50u, UINT64_C(3), montecarlo_map_stevenson2014_percentiles, (size_t)1u, montecarlo_map_stevenson2014_scratch, (size_t)100u, montecarlo_map_stevenson2014_mean, montecarlo_map_stevenson2014_stddev, montecarlo_map_stevenson2014_pct), RESPECT_ERR_NON_FINITE, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, -1, -1, 0.0), RESPECT_OK, montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1, 1, 1, 1, 1, 1};
+    for (k = 0; k < 8; k++) {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(k, -1, -1, 0.0), (respect_status)want[k], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
+  { static const int want[] = {2, 2, -1, -1, 2};
+    for (k = 0; k < 5; k++) { if (want[k] < 0) continue;
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, k, -1, 0.0), (respect_status)want[k], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
+  { static const int want[1][3] = {{3, 3, 3}};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, -1, k, NF[j]), (respect_status)want[k][j], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_params[pos[k]] = NF[j]; montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_sigma[pos[k]] = NF[j]; montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_phi[pos[k]] = NF[j]; montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0};
+    for (k = 0; k < 1; k++) for (j = 0; j < 3; j++) {
+    montecarlo_map_stevenson2014_reset(); montecarlo_map_stevenson2014_percentiles[pos[k]] = NF[j]; montecarlo_map_stevenson2014_snap();
+    expect(montecarlo_map_stevenson2014_call(-1, -1, -1, 0.0), (respect_status)want[j], montecarlo_map_stevenson2014_untouched(), "respect_montecarlo_map_stevenson2014", __LINE__);
+  } }
 }
 
 /* respect_planck_wn_2d */
@@ -2602,43 +2118,37 @@ static int planck_wn_2d_untouched(void) {
   ok &= untouched(planck_wn_2d_out, 6);
   return ok;
 }
+static respect_status planck_wn_2d_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_planck_wn_2d(nul == 0 ? NULL : planck_wn_2d_wn, zero == 0 ? (size_t)0 : (size_t)2u, nul == 1 ? NULL : planck_wn_2d_temp, zero == 1 ? (size_t)0 : (size_t)3u, nul == 2 ? NULL : planck_wn_2d_out);
+}
 static void matrix_planck_wn_2d(void) {
-  planck_wn_2d_reset(); planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_OK, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(NULL, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NULL_POINTER, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, NULL, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NULL_POINTER, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)0u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)0u, planck_wn_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_wn[0] = NAN; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_wn[1] = NAN; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_wn[0] = INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_wn[1] = INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_wn[0] = -INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_wn[1] = -INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_temp[0] = NAN; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_temp[2] = NAN; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_temp[0] = INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_temp[2] = INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_temp[0] = -INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
-  planck_wn_2d_reset(); planck_wn_2d_temp[2] = -INFINITY; planck_wn_2d_snap();
-  expect(respect_planck_wn_2d(planck_wn_2d_wn, (size_t)2u, planck_wn_2d_temp, (size_t)3u, planck_wn_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    planck_wn_2d_reset(); planck_wn_2d_snap();
+    expect(planck_wn_2d_call(-1, -1, -1, 0.0), RESPECT_OK, planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    planck_wn_2d_reset(); planck_wn_2d_snap();
+    expect(planck_wn_2d_call(k, -1, -1, 0.0), (respect_status)want[k], planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
+  } }
+  { static const int want[] = {2, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    planck_wn_2d_reset(); planck_wn_2d_snap();
+    expect(planck_wn_2d_call(-1, k, -1, 0.0), (respect_status)want[k], planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    planck_wn_2d_reset(); planck_wn_2d_wn[pos[k]] = NF[j]; planck_wn_2d_snap();
+    expect(planck_wn_2d_call(-1, -1, -1, 0.0), (respect_status)want[j], planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    planck_wn_2d_reset(); planck_wn_2d_temp[pos[k]] = NF[j]; planck_wn_2d_snap();
+    expect(planck_wn_2d_call(-1, -1, -1, 0.0), (respect_status)want[j], planck_wn_2d_untouched(), "respect_planck_wn_2d", __LINE__);
+  } }
 }
 
 /* respect_planck_wn_dt_2d */
@@ -2659,43 +2169,37 @@ static int planck_wn_dt_2d_untouched(void) {
   ok &= untouched(planck_wn_dt_2d_out, 6);
   return ok;
 }
+static respect_status planck_wn_dt_2d_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_planck_wn_dt_2d(nul == 0 ? NULL : planck_wn_dt_2d_wn, zero == 0 ? (size_t)0 : (size_t)2u, nul == 1 ? NULL : planck_wn_dt_2d_temp, zero == 1 ? (size_t)0 : (size_t)3u, nul == 2 ? NULL : planck_wn_dt_2d_out);
+}
 static void matrix_planck_wn_dt_2d(void) {
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_OK, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(NULL, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NULL_POINTER, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, NULL, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NULL_POINTER, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)0u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)0u, planck_wn_dt_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[0] = NAN; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[1] = NAN; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[0] = INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[1] = INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[0] = -INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[1] = -INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[0] = NAN; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[2] = NAN; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[0] = INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[2] = INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[0] = -INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
-  planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[2] = -INFINITY; planck_wn_dt_2d_snap();
-  expect(respect_planck_wn_dt_2d(planck_wn_dt_2d_wn, (size_t)2u, planck_wn_dt_2d_temp, (size_t)3u, planck_wn_dt_2d_out), RESPECT_ERR_NON_FINITE, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+    expect(planck_wn_dt_2d_call(-1, -1, -1, 0.0), RESPECT_OK, planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+    expect(planck_wn_dt_2d_call(k, -1, -1, 0.0), (respect_status)want[k], planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  } }
+  { static const int want[] = {2, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    planck_wn_dt_2d_reset(); planck_wn_dt_2d_snap();
+    expect(planck_wn_dt_2d_call(-1, k, -1, 0.0), (respect_status)want[k], planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    planck_wn_dt_2d_reset(); planck_wn_dt_2d_wn[pos[k]] = NF[j]; planck_wn_dt_2d_snap();
+    expect(planck_wn_dt_2d_call(-1, -1, -1, 0.0), (respect_status)want[j], planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    planck_wn_dt_2d_reset(); planck_wn_dt_2d_temp[pos[k]] = NF[j]; planck_wn_dt_2d_snap();
+    expect(planck_wn_dt_2d_call(-1, -1, -1, 0.0), (respect_status)want[j], planck_wn_dt_2d_untouched(), "respect_planck_wn_dt_2d", __LINE__);
+  } }
 }
 
 /* respect_planck_wl_2d */
@@ -2716,43 +2220,37 @@ static int planck_wl_2d_untouched(void) {
   ok &= untouched(planck_wl_2d_out, 6);
   return ok;
 }
+static respect_status planck_wl_2d_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_planck_wl_2d(nul == 0 ? NULL : planck_wl_2d_wl_um, zero == 0 ? (size_t)0 : (size_t)2u, nul == 1 ? NULL : planck_wl_2d_temp, zero == 1 ? (size_t)0 : (size_t)3u, nul == 2 ? NULL : planck_wl_2d_out);
+}
 static void matrix_planck_wl_2d(void) {
-  planck_wl_2d_reset(); planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_OK, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(NULL, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NULL_POINTER, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, NULL, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NULL_POINTER, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)0u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)0u, planck_wl_2d_out), RESPECT_ERR_BAD_LENGTH, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_wl_um[0] = NAN; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_wl_um[1] = NAN; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_wl_um[0] = INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_wl_um[1] = INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_wl_um[0] = -INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_wl_um[1] = -INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_temp[0] = NAN; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_temp[2] = NAN; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_temp[0] = INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_temp[2] = INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_temp[0] = -INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
-  planck_wl_2d_reset(); planck_wl_2d_temp[2] = -INFINITY; planck_wl_2d_snap();
-  expect(respect_planck_wl_2d(planck_wl_2d_wl_um, (size_t)2u, planck_wl_2d_temp, (size_t)3u, planck_wl_2d_out), RESPECT_ERR_NON_FINITE, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    planck_wl_2d_reset(); planck_wl_2d_snap();
+    expect(planck_wl_2d_call(-1, -1, -1, 0.0), RESPECT_OK, planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  }
+  { static const int want[] = {1, 1, 1};
+    for (k = 0; k < 3; k++) {
+    planck_wl_2d_reset(); planck_wl_2d_snap();
+    expect(planck_wl_2d_call(k, -1, -1, 0.0), (respect_status)want[k], planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  } }
+  { static const int want[] = {2, 2};
+    for (k = 0; k < 2; k++) { if (want[k] < 0) continue;
+    planck_wl_2d_reset(); planck_wl_2d_snap();
+    expect(planck_wl_2d_call(-1, k, -1, 0.0), (respect_status)want[k], planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 1};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    planck_wl_2d_reset(); planck_wl_2d_wl_um[pos[k]] = NF[j]; planck_wl_2d_snap();
+    expect(planck_wl_2d_call(-1, -1, -1, 0.0), (respect_status)want[j], planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  } }
+  { static const int want[3] = {3, 3, 3}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    planck_wl_2d_reset(); planck_wl_2d_temp[pos[k]] = NF[j]; planck_wl_2d_snap();
+    expect(planck_wl_2d_call(-1, -1, -1, 0.0), (respect_status)want[j], planck_wl_2d_untouched(), "respect_planck_wl_2d", __LINE__);
+  } }
 }
 
 /* respect_expn_array */
@@ -2770,27 +2268,32 @@ static int expn_array_untouched(void) {
   ok &= untouched(expn_array_out, 3);
   return ok;
 }
+static respect_status expn_array_call(int nul, int zero, int sc, double v) {
+  (void)nul; (void)zero; (void)sc; (void)v;
+  return respect_expn_array(INT32_C(1), nul == 0 ? NULL : expn_array_x, zero == 0 ? (size_t)0 : (size_t)3u, nul == 1 ? NULL : expn_array_out);
+}
 static void matrix_expn_array(void) {
-  expn_array_reset(); expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), NULL, (size_t)3u, expn_array_out), RESPECT_ERR_NULL_POINTER, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, NULL), RESPECT_ERR_NULL_POINTER, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)0u, expn_array_out), RESPECT_ERR_BAD_LENGTH, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_x[0] = NAN; expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_x[2] = NAN; expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_x[0] = INFINITY; expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_x[2] = INFINITY; expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_x[0] = -INFINITY; expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
-  expn_array_reset(); expn_array_x[2] = -INFINITY; expn_array_snap();
-  expect(respect_expn_array(INT32_C(1), expn_array_x, (size_t)3u, expn_array_out), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
+  int k, j;
+  (void)k; (void)j;
+  {
+    expn_array_reset(); expn_array_snap();
+    expect(expn_array_call(-1, -1, -1, 0.0), RESPECT_OK, expn_array_untouched(), "respect_expn_array", __LINE__);
+  }
+  { static const int want[] = {1, 1};
+    for (k = 0; k < 2; k++) {
+    expn_array_reset(); expn_array_snap();
+    expect(expn_array_call(k, -1, -1, 0.0), (respect_status)want[k], expn_array_untouched(), "respect_expn_array", __LINE__);
+  } }
+  { static const int want[] = {2};
+    for (k = 0; k < 1; k++) { if (want[k] < 0) continue;
+    expn_array_reset(); expn_array_snap();
+    expect(expn_array_call(-1, k, -1, 0.0), (respect_status)want[k], expn_array_untouched(), "respect_expn_array", __LINE__);
+  } }
+  { static const int want[3] = {0, 0, 0}; static const size_t pos[] = {0, 2};
+    for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
+    expn_array_reset(); expn_array_x[pos[k]] = NF[j]; expn_array_snap();
+    expect(expn_array_call(-1, -1, -1, 0.0), (respect_status)want[j], expn_array_untouched(), "respect_expn_array", __LINE__);
+  } }
 }
 
 int main(void) {
