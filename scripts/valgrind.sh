@@ -10,7 +10,10 @@ for exe in "$dir"/test_* "$dir"/example-*; do
   case "$exe" in *-asan|*-shared|*'*') continue ;; esac
   [ -x "$exe" ] || continue
   args=()
-  case "$(basename "$exe")" in example-resolve_wasp43b) args=("$data/stevenson2017_disk_spectra.csv") ;; esac
+  case "$(basename "$exe")" in example-resolve_wasp43b)
+    args=("$data/stevenson2017_disk_spectra.csv")
+    if [ ! -f "${args[0]}" ]; then echo "NOTICE: ${args[0]} absent; $(basename "$exe") not run"; continue; fi ;;
+  esac
   valgrind -q --leak-check=full --error-exitcode=99 --suppressions=ffi-tests/valgrind.supp "$exe" "${args[@]}" >/dev/null
   echo "valgrind: $(basename "$exe"): 0 errors"
   n=$((n + 1))
