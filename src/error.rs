@@ -65,7 +65,6 @@ pub(crate) fn ensure_finite(xs: &[f64]) -> Result<()> {
 }
 
 /// Checks that `xs` is strictly increasing.
-#[allow(dead_code)]
 pub(crate) fn ensure_increasing(xs: &[f64]) -> Result<()> {
     if xs.windows(2).all(|w| w[0] < w[1]) {
         Ok(())

@@ -213,7 +213,6 @@ pub(crate) unsafe fn output<'a, T>(p: *mut T, n: usize, inputs: &[&[T]]) -> FfiR
 ///
 /// # Safety
 /// As [`input`] when `p` is not NULL.
-#[allow(dead_code)]
 pub(crate) unsafe fn optional<'a, T>(p: *const T, n: usize) -> FfiResult<Option<&'a [T]>> {
     if p.is_null() {
         Ok(None)
