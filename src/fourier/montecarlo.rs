@@ -141,21 +141,57 @@ impl CoefficientSampler for GaussianCoefficients<'_> {
     }
 }
 
-fn check_params(params: &[f64], sigma: &[f64], np: usize) -> Result<usize> {
-    if params.is_empty() || !params.len().is_multiple_of(np) {
-        return Err(Error::BadLength);
-    }
-    ensure_len(sigma.len(), params.len())?;
-    Ok(params.len() / np)
+/// Independent normal draws of `N` parameters per wavelength (`params`,
+/// `sigma`: `[nwave][N]`): the part the Stevenson samplers share.
+#[derive(Debug, Clone)]
+struct NormalRows<'a, const N: usize> {
+    params: &'a [f64],
+    sigma: &'a [f64],
+    nwave: usize,
+    iw: usize,
 }
 
-fn check_row(params: &[f64], sigma: &[f64]) -> Result<()> {
-    ensure_finite(params)?;
-    ensure_finite(sigma)?;
-    if sigma.iter().any(|&s| s < 0.0) {
-        return Err(Error::Domain);
+impl<'a, const N: usize> NormalRows<'a, N> {
+    fn new(params: &'a [f64], sigma: &'a [f64]) -> Result<Self> {
+        if params.is_empty() || !params.len().is_multiple_of(N) {
+            return Err(Error::BadLength);
+        }
+        ensure_len(sigma.len(), params.len())?;
+        Ok(NormalRows {
+            params,
+            sigma,
+            nwave: params.len() / N,
+            iw: 0,
+        })
     }
-    Ok(())
+
+    /// Selects wavelength `iw` after checking its row (finite, σ ≥ 0).
+    fn prepare(&mut self, iw: usize) -> Result<()> {
+        if iw >= self.nwave {
+            return Err(Error::BadLength);
+        }
+        let (p, s) = (
+            &self.params[N * iw..N * iw + N],
+            &self.sigma[N * iw..N * iw + N],
+        );
+        ensure_finite(p)?;
+        ensure_finite(s)?;
+        if s.iter().any(|&v| v < 0.0) {
+            return Err(Error::Domain);
+        }
+        self.iw = iw;
+        Ok(())
+    }
+
+    /// One draw of the selected row's parameters.
+    fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> [f64; N] {
+        let (p, s) = (&self.params[N * self.iw..], &self.sigma[N * self.iw..]);
+        let mut q = [0.0; N];
+        for i in 0..N {
+            q[i] = p[i] + s[i] * normal(rng);
+        }
+        q
+    }
 }
 
 /// Independent normal draws of the Stevenson et al. (2014) HST parameters
@@ -163,11 +199,8 @@ fn check_row(params: &[f64], sigma: &[f64]) -> Result<()> {
 /// through the exact transform (order 1).
 #[derive(Debug, Clone)]
 pub struct Stevenson2014Draws<'a> {
-    params: &'a [f64],
-    sigma: &'a [f64],
+    rows: NormalRows<'a, 3>,
     period: f64,
-    nwave: usize,
-    iw: usize,
 }
 
 impl<'a> Stevenson2014Draws<'a> {
@@ -177,20 +210,14 @@ impl<'a> Stevenson2014Draws<'a> {
     /// assert!(respect::Stevenson2014Draws::new(&[4e-4, 2e-4, 10.0], &[1e-5, 1e-5, 5.0], 0.813).is_ok());
     /// ```
     pub fn new(params: &'a [f64], sigma: &'a [f64], period: f64) -> Result<Self> {
-        let nwave = check_params(params, sigma, 3)?;
+        let rows = NormalRows::new(params, sigma)?;
         if !period.is_finite() {
             return Err(Error::NonFinite);
         }
         if period <= 0.0 {
             return Err(Error::Domain);
         }
-        Ok(Stevenson2014Draws {
-            params,
-            sigma,
-            period,
-            nwave,
-            iw: 0,
-        })
+        Ok(Stevenson2014Draws { rows, period })
     }
 }
 
@@ -199,25 +226,13 @@ impl CoefficientSampler for Stevenson2014Draws<'_> {
         1
     }
     fn nwave(&self) -> usize {
-        self.nwave
+        self.rows.nwave
     }
     fn prepare(&mut self, iw: usize) -> Result<()> {
-        if iw >= self.nwave {
-            return Err(Error::BadLength);
-        }
-        check_row(
-            &self.params[3 * iw..3 * iw + 3],
-            &self.sigma[3 * iw..3 * iw + 3],
-        )?;
-        self.iw = iw;
-        Ok(())
+        self.rows.prepare(iw)
     }
     fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R, coef: &mut [f64]) {
-        let (p, s) = (&self.params[3 * self.iw..], &self.sigma[3 * self.iw..]);
-        let mut q = [0.0; 3];
-        for i in 0..3 {
-            q[i] = p[i] + s[i] * normal(rng);
-        }
+        let q = self.rows.draw(rng);
         coef[..3].copy_from_slice(&stevenson2014_coefficients(&q, self.period));
     }
 }
@@ -227,12 +242,9 @@ impl CoefficientSampler for Stevenson2014Draws<'_> {
 /// eclipse time, through the exact transform (order 2).
 #[derive(Debug, Clone)]
 pub struct Stevenson2017Draws<'a> {
-    params: &'a [f64],
-    sigma: &'a [f64],
+    rows: NormalRows<'a, 5>,
     period: f64,
     t_e: f64,
-    nwave: usize,
-    iw: usize,
 }
 
 impl<'a> Stevenson2017Draws<'a> {
@@ -243,21 +255,14 @@ impl<'a> Stevenson2017Draws<'a> {
     /// assert!(respect::Stevenson2017Draws::new(&p, &[1e-5; 5], 0.813, 0.0).is_ok());
     /// ```
     pub fn new(params: &'a [f64], sigma: &'a [f64], period: f64, t_e: f64) -> Result<Self> {
-        let nwave = check_params(params, sigma, 5)?;
+        let rows = NormalRows::new(params, sigma)?;
         if !period.is_finite() || !t_e.is_finite() {
             return Err(Error::NonFinite);
         }
         if period <= 0.0 {
             return Err(Error::Domain);
         }
-        Ok(Stevenson2017Draws {
-            params,
-            sigma,
-            period,
-            t_e,
-            nwave,
-            iw: 0,
-        })
+        Ok(Stevenson2017Draws { rows, period, t_e })
     }
 }
 
@@ -266,25 +271,13 @@ impl CoefficientSampler for Stevenson2017Draws<'_> {
         2
     }
     fn nwave(&self) -> usize {
-        self.nwave
+        self.rows.nwave
     }
     fn prepare(&mut self, iw: usize) -> Result<()> {
-        if iw >= self.nwave {
-            return Err(Error::BadLength);
-        }
-        check_row(
-            &self.params[5 * iw..5 * iw + 5],
-            &self.sigma[5 * iw..5 * iw + 5],
-        )?;
-        self.iw = iw;
-        Ok(())
+        self.rows.prepare(iw)
     }
     fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R, coef: &mut [f64]) {
-        let (p, s) = (&self.params[5 * self.iw..], &self.sigma[5 * self.iw..]);
-        let mut q = [0.0; 5];
-        for i in 0..5 {
-            q[i] = p[i] + s[i] * normal(rng);
-        }
+        let q = self.rows.draw(rng);
         coef[..5].copy_from_slice(&stevenson2017_coefficients(&q, self.period, self.t_e));
     }
 }
