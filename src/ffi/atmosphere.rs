@@ -66,19 +66,8 @@ pub unsafe extern "C" fn respect_tp_guillot_jacobian(
         let pin = unsafe { input(params, GUILLOT_NPARAMS) }?;
         let g = unsafe { optional(gravity, nlayers) }?;
         let njac = checked_len(nlayers, GUILLOT_NPARAMS)?;
-        let mut ins: [&[f64]; 4] = [p, pin, &[], &[]];
-        if let Some(g) = g {
-            ins[2] = g;
-        }
-        let t = if temp_out.is_null() {
-            None
-        } else {
-            Some(unsafe { output(temp_out, nlayers, &ins[..3]) }?)
-        };
-        if let Some(t) = &t {
-            ins[3] = t;
-        }
-        let j = unsafe { output(jac, njac, &ins) }?;
+        let ins: [&[f64]; 3] = [p, pin, g.unwrap_or(&[])];
+        let (t, j) = unsafe { profile_and_jacobian(temp_out, nlayers, jac, njac, &ins) }?;
         at_least(nlayers, 1)?;
         status(crate::tp_guillot_jacobian(p, &theta, g, t, j))
     })
@@ -99,6 +88,36 @@ fn smooth_flag(smooth: i32) -> super::FfiResult<bool> {
         RESPECT_MADHU_SMOOTH => Ok(true),
         _ => Err(respect_status::RESPECT_ERR_BAD_OPTION),
     }
+}
+
+/// The optional profile output (`temp_out`; NULL: none) and the Jacobian
+/// output of a `*_jacobian` shim. Neither may overlap `inputs` (at most 3),
+/// and the Jacobian may not overlap the profile.
+///
+/// # Safety
+/// As [`output`] for `temp_out` (when not NULL) and `jac`.
+unsafe fn profile_and_jacobian<'a>(
+    temp_out: *mut f64,
+    nlayers: usize,
+    jac: *mut f64,
+    njac: usize,
+    inputs: &[&[f64]],
+) -> super::FfiResult<(Option<&'a mut [f64]>, &'a mut [f64])> {
+    let n = inputs.len().min(3);
+    let mut ins: [&[f64]; 4] = [&[]; 4];
+    ins[..n].copy_from_slice(&inputs[..n]);
+    let t = if temp_out.is_null() {
+        None
+    } else {
+        Some(unsafe { output(temp_out, nlayers, &ins[..n]) }?)
+    };
+    let mut m = n;
+    if let Some(t) = &t {
+        ins[n] = t;
+        m += 1;
+    }
+    let j = unsafe { output(jac, njac, &ins[..m]) }?;
+    Ok((t, j))
 }
 
 /// Madhusudhan & Seager (2009) profile (see `respect::tp_madhu`):
@@ -153,15 +172,7 @@ pub unsafe extern "C" fn respect_tp_madhu_jacobian(
         let theta = unsafe { params6(params) }?;
         let pin = unsafe { input(params, MADHU_NPARAMS) }?;
         let njac = checked_len(nlayers, MADHU_NPARAMS)?;
-        let t = if temp_out.is_null() {
-            None
-        } else {
-            Some(unsafe { output(temp_out, nlayers, &[p, pin]) }?)
-        };
-        let j = match &t {
-            Some(t) => unsafe { output(jac, njac, &[p, pin, t]) }?,
-            None => unsafe { output(jac, njac, &[p, pin]) }?,
-        };
+        let (t, j) = unsafe { profile_and_jacobian(temp_out, nlayers, jac, njac, &[p, pin]) }?;
         at_least(nlayers, 1)?;
         let sm = smooth_flag(smooth)?;
         status(crate::tp_madhu_jacobian(p, &theta, sm, t, j))
@@ -206,15 +217,7 @@ pub unsafe extern "C" fn respect_tp_isothermal_jacobian(
     guard(|| {
         let p = unsafe { input(pressure, nlayers) }?;
         let pin = unsafe { input(params, 1) }?;
-        let t = if temp_out.is_null() {
-            None
-        } else {
-            Some(unsafe { output(temp_out, nlayers, &[p, pin]) }?)
-        };
-        let j = match &t {
-            Some(t) => unsafe { output(jac, nlayers, &[p, pin, t]) }?,
-            None => unsafe { output(jac, nlayers, &[p, pin]) }?,
-        };
+        let (t, j) = unsafe { profile_and_jacobian(temp_out, nlayers, jac, nlayers, &[p, pin]) }?;
         at_least(nlayers, 1)?;
         status(crate::tp_isothermal_jacobian(p, pin[0], t, j))
     })
