@@ -19,10 +19,17 @@
 //! intensity, flux, optical depth, Planck 2-D and `expn_array` are the same
 //! bits at every level available on the machine).
 //!
+//! One kernel needs what the auto-vectoriser will not emit (LLVM's x86 cost
+//! model prefers scalar loads to gathers): `table_horner`, the polynomial
+//! of a per-lane table row of the fast E₁/E₂/E₃, with explicit AVX-512/AVX2
+//! gathers (`core::arch`), the same operations in the same order as the
+//! scalar form, hence the same bits.
+//!
 //! `unsafe` here: calling a `#[target_feature]` function from a context
-//! without those features; each call is preceded by the check that the CPU has
-//! them (SAFETY comments below). Nothing else in the crate is `unsafe` outside
-//! `src/ffi/`.
+//! without those features (each call is preceded by the check that the CPU has
+//! them), and the gather intrinsics, whose row indices are masked to the
+//! table's 128 rows and whose lanes are within the slices (SAFETY comments
+//! below). Nothing else in the crate is `unsafe` outside `src/ffi/`.
 
 /// An instruction-set level of the dispatched kernels (ordered: higher is wider).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -103,7 +110,7 @@ fn fused(a: f64, b: f64, c: f64) -> f64 {
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 mod imp {
-    use super::{Kernel, SimdLevel};
+    use super::{Kernel, SimdLevel, ROW};
     use core::cell::Cell;
     use core::sync::atomic::{AtomicU8, Ordering};
 
@@ -165,6 +172,16 @@ mod imp {
         k.run::<true>()
     }
 
+    pub(super) fn table_horner(tab: &[[f64; ROW]; 128], j: &[u32], u: &[f64], out: &mut [f64]) {
+        match active() {
+            // SAFETY: Avx512 is active only when avx512f (and the rest) were detected.
+            SimdLevel::Avx512 => unsafe { super::gather::horner_avx512(tab, j, u, out) },
+            // SAFETY: Avx2 is active only when avx2 and fma were detected.
+            SimdLevel::Avx2 => unsafe { super::gather::horner_avx2(tab, j, u, out) },
+            SimdLevel::Portable => super::table_horner_scalar(tab, j, u, out),
+        }
+    }
+
     #[inline]
     pub(super) fn dispatch<K: Kernel>(k: K) -> K::Output {
         match active() {
@@ -181,7 +198,11 @@ mod imp {
 
 #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
 mod imp {
-    use super::{Kernel, SimdLevel};
+    use super::{Kernel, SimdLevel, ROW};
+
+    pub(super) fn table_horner(tab: &[[f64; ROW]; 128], j: &[u32], u: &[f64], out: &mut [f64]) {
+        super::table_horner_scalar(tab, j, u, out)
+    }
 
     pub(super) fn detected() -> SimdLevel {
         SimdLevel::Portable
@@ -246,4 +267,124 @@ pub fn available() -> &'static [SimdLevel] {
 /// ```
 pub fn with_level<R>(level: SimdLevel, f: impl FnOnce() -> R) -> R {
     imp::with_level(level, f)
+}
+
+/// Columns of a fast-E_n table row: 12 polynomial coefficients (u⁰ … u¹¹)
+/// and the low part of the constant term.
+pub(crate) const ROW: usize = 13;
+
+/// `out[i] = row[0] + (row[12] + u·(row[1] + u·(… + u·row[11])))` with
+/// `row = tab[j[i] & 127]` and `u = u[i]`, for i < min of the lengths: the
+/// per-lane table polynomial of `special::expint123` (plain multiplies and
+/// adds in that order at every level, so the bits of the scalar form).
+pub(crate) fn table_horner(tab: &[[f64; ROW]; 128], j: &[u32], u: &[f64], out: &mut [f64]) {
+    let n = j.len().min(u.len()).min(out.len());
+    let (j, u, out) = (&j[..n], &u[..n], &mut out[..n]);
+    imp::table_horner(tab, j, u, out);
+}
+
+/// The scalar form of [`table_horner`] for one lane.
+#[inline(always)]
+pub(crate) fn row_horner(row: &[f64; ROW], u: f64) -> f64 {
+    let p = row[11] * u + row[10];
+    let p = p * u + row[9];
+    let p = p * u + row[8];
+    let p = p * u + row[7];
+    let p = p * u + row[6];
+    let p = p * u + row[5];
+    let p = p * u + row[4];
+    let p = p * u + row[3];
+    let p = p * u + row[2];
+    let p = p * u + row[1];
+    row[0] + (row[12] + p * u)
+}
+
+#[cfg_attr(all(feature = "std", target_arch = "x86_64"), allow(dead_code))]
+fn table_horner_scalar(tab: &[[f64; ROW]; 128], j: &[u32], u: &[f64], out: &mut [f64]) {
+    for ((o, &ji), &ui) in out.iter_mut().zip(j).zip(u) {
+        *o = row_horner(&tab[(ji & 127) as usize], ui);
+    }
+}
+
+/// The gathers of [`table_horner`] (x86_64 with std only).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+mod gather {
+    use super::ROW;
+    use core::arch::x86_64::*;
+
+    /// AVX-512: 8 lanes per step; the tail by the scalar form.
+    ///
+    /// Safety: the CPU must have avx512f; `j`, `u`, `out` have equal lengths.
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
+    pub(super) unsafe fn horner_avx512(
+        tab: &[[f64; ROW]; 128],
+        j: &[u32],
+        u: &[f64],
+        out: &mut [f64],
+    ) {
+        let base = tab.as_ptr() as *const f64;
+        let n = out.len();
+        let mut i = 0;
+        while i + 8 <= n {
+            // SAFETY: lanes i..i+8 are within the three slices (i + 8 ≤ n, equal
+            // lengths); every row offset (j & 127)·ROW + k, k < ROW, is within
+            // the 128·ROW doubles of `tab`.
+            unsafe {
+                let ji = _mm256_loadu_si256(j.as_ptr().add(i) as *const __m256i);
+                let ji = _mm256_and_si256(ji, _mm256_set1_epi32(127));
+                let off = _mm256_mullo_epi32(ji, _mm256_set1_epi32(ROW as i32));
+                let uv = _mm512_loadu_pd(u.as_ptr().add(i));
+                macro_rules! g {
+                    ($k:expr) => {
+                        _mm512_i32gather_pd::<8>(off, base.add($k))
+                    };
+                }
+                let mut p = _mm512_add_pd(_mm512_mul_pd(g!(11), uv), g!(10));
+                for k in (1..10).rev() {
+                    p = _mm512_add_pd(_mm512_mul_pd(p, uv), g!(k));
+                }
+                let r = _mm512_add_pd(g!(0), _mm512_add_pd(g!(12), _mm512_mul_pd(p, uv)));
+                _mm512_storeu_pd(out.as_mut_ptr().add(i), r);
+            }
+            i += 8;
+        }
+        super::table_horner_scalar(tab, &j[i..], &u[i..], &mut out[i..]);
+    }
+
+    /// AVX2: 4 lanes per step; the tail by the scalar form.
+    ///
+    /// Safety: the CPU must have avx2; `j`, `u`, `out` have equal lengths.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn horner_avx2(
+        tab: &[[f64; ROW]; 128],
+        j: &[u32],
+        u: &[f64],
+        out: &mut [f64],
+    ) {
+        let base = tab.as_ptr() as *const f64;
+        let n = out.len();
+        let mut i = 0;
+        while i + 4 <= n {
+            // SAFETY: as in horner_avx512, with 4 lanes.
+            unsafe {
+                let ji = _mm_loadu_si128(j.as_ptr().add(i) as *const __m128i);
+                let ji = _mm_and_si128(ji, _mm_set1_epi32(127));
+                let off = _mm_mullo_epi32(ji, _mm_set1_epi32(ROW as i32));
+                let uv = _mm256_loadu_pd(u.as_ptr().add(i));
+                macro_rules! g {
+                    ($k:expr) => {
+                        _mm256_i32gather_pd::<8>(base.add($k), off)
+                    };
+                }
+                let mut p = _mm256_add_pd(_mm256_mul_pd(g!(11), uv), g!(10));
+                for k in (1..10).rev() {
+                    p = _mm256_add_pd(_mm256_mul_pd(p, uv), g!(k));
+                }
+                let r = _mm256_add_pd(g!(0), _mm256_add_pd(g!(12), _mm256_mul_pd(p, uv)));
+                _mm256_storeu_pd(out.as_mut_ptr().add(i), r);
+            }
+            i += 4;
+        }
+        super::table_horner_scalar(tab, &j[i..], &u[i..], &mut out[i..]);
+    }
 }

@@ -74,31 +74,79 @@ fn check(
     })
 }
 
-/// `(ξ, τ ∂ξ/∂τ, γ ∂ξ/∂γ)` at (γ, τ); the derivatives only when `deriv`.
+/// ξ(γ, τ) from x = γτ, e = e^(−x), om = 1 − e^(−x) and E2(x):
+/// `(a, ξ)` with a = (1/γ)(1 + (x/2 − 1) e^(−x)) = (om + (x/2) e)/γ.
 #[inline(always)]
-fn xi(gamma: f64, tau: f64, deriv: bool) -> (f64, f64, f64) {
-    let x = gamma * tau;
-    let e = libm::exp(-x);
-    let a = (-libm::expm1(-x) + 0.5 * x * e) / gamma;
+fn xi_from(gamma: f64, tau: f64, x: f64, e: f64, om: f64, e2: f64) -> (f64, f64) {
+    let a = (om + 0.5 * x * e) / gamma;
     let q = 1.0 - 0.5 * tau * tau;
-    // E2(x) < e^(−x)/x: when γ|q| e^(−x)/x < 2^-60 (1 + a) the E2 term is
-    // below 1e-18 of ξ and is not evaluated (deep layers, γτ ≳ 40).
-    let negligible = gamma * q.abs() * e < 8.7e-19 * x * (1.0 + a);
-    let e2 = if negligible && !deriv {
-        0.0
+    (a, 2.0 / 3.0 * (a + gamma * q * e2 + 1.0))
+}
+
+/// (e^(−x), 1 − e^(−x)) for x ≥ 0; e^(−x) = 0 beyond 708 (where
+/// `exp_neg` clamps; every product it enters is then below 1e-300).
+#[inline(always)]
+fn exp_pair(x: f64) -> (f64, f64) {
+    let (e, om) = crate::special::exp::exp_neg_and_one_minus(-x);
+    if x > 708.0 {
+        (0.0, 1.0)
     } else {
-        crate::expn(2, x)
-    };
-    let b = if negligible { 0.0 } else { gamma * q * e2 };
-    let xi = 2.0 / 3.0 * (a + b + 1.0);
-    if !deriv {
-        return (xi, 0.0, 0.0);
+        (e, om)
     }
+}
+
+/// `(ξ, τ ∂ξ/∂τ, γ ∂ξ/∂γ)` at (γ, τ), the scalar form (same bits as the
+/// chunked profile).
+fn xi_deriv(gamma: f64, tau: f64) -> (f64, f64, f64) {
+    let x = gamma * tau;
+    let (e, om) = exp_pair(x);
+    let e2 = crate::expn(2, x);
+    let (a, xi) = xi_from(gamma, tau, x, e, om, e2);
+    let q = 1.0 - 0.5 * tau * tau;
     let xe1 = x * crate::expn(1, x);
     let da = tau * e * (1.5 - 0.5 * x);
     let tau_dtau = 2.0 / 3.0 * (da - gamma * (tau * tau * e2 + q * xe1));
     let gam_dgam = 2.0 / 3.0 * (da - a + gamma * q * (e2 - xe1));
     (xi, tau_dtau, gam_dgam)
+}
+
+/// Layers per chunk of the profile (stack buffers of 5 × 64 values).
+const CHUNK: usize = 64;
+
+/// ξ of one stream over a chunk: x = γτ, then E2 of the chunk
+/// (`expint123::fill`, vectorised), then ξ (vectorised).
+fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], e2: &mut [f64], xi: &mut [f64]) {
+    for (x, &t) in x.iter_mut().zip(tau) {
+        *x = gamma * t;
+    }
+    crate::special::expint123::fill::<2>(x, e2);
+    crate::simd::dispatch(XiRow {
+        gamma,
+        tau,
+        x,
+        e2,
+        xi,
+    });
+}
+
+struct XiRow<'a> {
+    gamma: f64,
+    tau: &'a [f64],
+    x: &'a [f64],
+    e2: &'a [f64],
+    xi: &'a mut [f64],
+}
+
+impl crate::simd::Kernel for XiRow<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const FMA: bool>(self) {
+        let it = self.tau.iter().zip(self.x).zip(self.e2);
+        for (((&tau, &x), &e2), xi) in it.zip(self.xi.iter_mut()) {
+            let (e, om) = exp_pair(x);
+            *xi = xi_from(self.gamma, tau, x, e, om, e2).1;
+        }
+    }
 }
 
 /// The optical depth of layer `i`: κ' (10⁶ p_bar) / g.
@@ -143,28 +191,45 @@ pub fn tp_guillot(
 ) -> crate::Result<()> {
     let q = check(pressure, params, gravity)?;
     ensure_len(temp.len(), pressure.len())?;
-    for (i, (t, &p)) in temp.iter_mut().zip(pressure).enumerate() {
-        let tau = tau(q.kappa, p, gravity, i);
-        // A stream of zero weight is not evaluated (α = 0: the paper's
-        // three-parameter form; α = 1), nor twice when γ1 = γ2: the same
-        // value as evaluating it, since its ξ is finite.
-        let (g1, g2) = (q.gamma[0], q.gamma[1]);
-        let xi1 = if q.alpha < 1.0 {
-            xi(g1, tau, false).0
-        } else {
-            0.0
-        };
-        let xi2 = if q.alpha == 0.0 {
-            0.0
-        } else if g2 == g1 && q.alpha < 1.0 {
-            xi1
-        } else {
-            xi(g2, tau, false).0
-        };
-        let s = q.t_int4 * (2.0 / 3.0 + tau)
-            + q.t_irr4 * (1.0 - q.alpha) * xi1
-            + q.t_irr4 * q.alpha * xi2;
-        *t = libm::sqrt(libm::sqrt(0.75 * s));
+    let (g1, g2) = (q.gamma[0], q.gamma[1]);
+    // A stream of zero weight is not evaluated (α = 0: the paper's
+    // three-parameter form; α = 1), nor twice when γ1 = γ2: the same value as
+    // evaluating it, since its ξ is finite.
+    let use1 = q.alpha < 1.0;
+    let use2 = q.alpha != 0.0 && !(g2 == g1 && use1);
+    for (c, (temp, p)) in temp
+        .chunks_mut(CHUNK)
+        .zip(pressure.chunks(CHUNK))
+        .enumerate()
+    {
+        let m = temp.len().min(p.len());
+        let mut tau_b = [0.0; CHUNK];
+        let (mut x, mut e2) = ([0.0; CHUNK], [0.0; CHUNK]);
+        let (mut xi1, mut xi2) = ([0.0; CHUNK], [0.0; CHUNK]);
+        let tau_c = &mut tau_b[..m];
+        for (i, (t, &p)) in tau_c.iter_mut().zip(p).enumerate() {
+            *t = tau(q.kappa, p, gravity, c * CHUNK + i);
+        }
+        let (x, e2) = (&mut x[..m], &mut e2[..m]);
+        if use1 {
+            xi_chunk(g1, tau_c, x, e2, &mut xi1[..m]);
+        }
+        if use2 {
+            xi_chunk(g2, tau_c, x, e2, &mut xi2[..m]);
+        } else if q.alpha != 0.0 {
+            xi2 = xi1;
+        }
+        for (((t, &tau), &xi1), &xi2) in temp
+            .iter_mut()
+            .zip(tau_c.iter())
+            .zip(&xi1[..m])
+            .zip(&xi2[..m])
+        {
+            let s = q.t_int4 * (2.0 / 3.0 + tau)
+                + q.t_irr4 * (1.0 - q.alpha) * xi1
+                + q.t_irr4 * q.alpha * xi2;
+            *t = libm::sqrt(libm::sqrt(0.75 * s));
+        }
     }
     Ok(())
 }
@@ -220,8 +285,8 @@ pub fn tp_guillot_jacobian(
         .enumerate()
     {
         let tau = tau(q.kappa, p, gravity, i);
-        let (xi1, t1, g1) = xi(q.gamma[0], tau, true);
-        let (xi2, t2, g2) = xi(q.gamma[1], tau, true);
+        let (xi1, t1, g1) = xi_deriv(q.gamma[0], tau);
+        let (xi2, t2, g2) = xi_deriv(q.gamma[1], tau);
         let s = q.t_int4 * (2.0 / 3.0 + tau) + q.t_irr4 * (1.0 - al) * xi1 + q.t_irr4 * al * xi2;
         let t = libm::sqrt(libm::sqrt(0.75 * s));
         if let Some(out) = temp.as_deref_mut() {

@@ -17,11 +17,11 @@
 //! [`crate::intensity`] and [`crate::flux`] to 1e-6 relative.
 // Index loops over several equal-length block arrays: the form LLVM vectorises.
 #![allow(clippy::needless_range_loop)]
-use super::exp::exp_neg;
 use super::flux::{angle_at, resolve, Angles};
 use super::plane_parallel::{check_mu, g_series, Column, RtScheme, BLK, G_SERIES_MAX};
 use super::quadrature::MAX_GAUSS_ORDER;
 use crate::error::{ensure_finite, ensure_len, Error};
+use crate::special::exp::exp_neg;
 use crate::Result;
 
 /// Calls `sink(k, c)` for every layer k (0..nl) with c = ∂I(μ)/∂B\[k\] over the

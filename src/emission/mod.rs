@@ -6,7 +6,6 @@
 //! `[nmu][nlayers][nwave]`. The optical depth is measured from the observer
 //! (normally `tau[itop][w] = 0`).
 mod cloud;
-pub(crate) mod exp;
 mod flux;
 mod jacobian;
 mod optical_depth;

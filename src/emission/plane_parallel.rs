@@ -28,8 +28,8 @@
 //! at any layer spacing, second order on smooth sources.
 // Index loops over several equal-length block arrays: the form LLVM vectorises.
 #![allow(clippy::needless_range_loop)]
-use super::exp::exp_neg;
 use crate::error::{ensure_len, Error};
+use crate::special::exp::exp_neg;
 use crate::Result;
 
 /// Wavenumbers per block of the kernels (stack scratch).

@@ -4,7 +4,9 @@
 //! continued fraction); used by the Guillot (2010) profile and hemispheric
 //! fluxes of the ReSpect paper (Cubillos et al. 2021, §2.3).
 //!
-//! Method by range:
+//! Method: n = 1, 2, 3 (the orders the profiles and fluxes use) by the fast
+//! vectorisable kernel of `expint123.rs` (series with a split logarithm below
+//! x = 1/4, mpmath-fitted tables of e^x Eₙ above). Other orders by range:
 //! - 0 < x ≤ 1: the power series
 //!   Eₙ(x) = (−x)^(n−1)/(n−1)! · (ψ(n) − ln x) − Σ_{k≥0, k≠n−1} (−x)^k / ((k−n+1) k!),
 //!   with the logarithm (`ln_dd`), ψ(n) and the terms k ≤ 3 in double-double
@@ -20,12 +22,14 @@
 //! Special cases: E₀(x) = e^(−x)/x; Eₙ(0) = 1/(n−1) for n ≥ 2 and +∞ for
 //! n ≤ 1; Eₙ(+∞) = 0; NaN for n < 0, x < 0 or NaN x.
 //!
-//! `expn_array` runs the continued-fraction range in SIMD lanes (`CfChunk`,
-//! runtime dispatch by `crate::simd`) with the scalar arithmetic lane by
-//! lane, so the bits of `expn` (tested at every level in tests/simd).
+//! `expn_array` runs n = 1, 2, 3 through the vectorised form of the same
+//! kernel, and the continued-fraction range of other orders in SIMD lanes
+//! (`CfChunk`, runtime dispatch by `crate::simd`) with the scalar arithmetic
+//! lane by lane: the bits of `expn` either way (tested at every level in tests/simd).
 //!
 //! Accuracy (tests/special/expint.rs against 50-digit mpmath tables):
-//! at most 4 ulp for n = 1, 2, 3 over x ∈ [1e-300, 745] (normal results),
+//! at most 4 ulp for n = 1, 2, 3 over x ∈ [1e-300, 745] (normal results;
+//! measured ≤ 1.65 ulp, medians ≤ 0.45),
 //! subnormal results within 2 units of 2^-1074; spot checks n = 0, 4, 5, 10,
 //! 20, 50 to the same bound. The test prints max/median ulp per range.
 
@@ -79,9 +83,13 @@ pub fn expn(n: i32, x: f64) -> f64 {
     if n == 0 {
         return exp_neg_times(x, 1.0 / x);
     }
-    if n <= 3 && x <= 2.0 {
-        series_n123(n as usize, x)
-    } else if x <= 1.0 {
+    match n {
+        1 => return super::expint123::branch::<1>(x),
+        2 => return super::expint123::branch::<2>(x),
+        3 => return super::expint123::branch::<3>(x),
+        _ => {}
+    }
+    if x <= 1.0 {
         series(n, x)
     } else {
         exp_neg_times(x, cont_frac(n, x))
@@ -97,129 +105,6 @@ fn exp_neg_times(x: f64, h: f64) -> f64 {
         // x − 700 is exact; the product stays normal until the last rounding.
         (libm::exp(700.0 - x) * h) * EXP_M700
     }
-}
-
-/// Highest power of the series tail for n ≤ 3 (x ≤ 2: 2^29/29! < 2^-64 E_n(2)).
-const KMAX: usize = 29;
-
-/// Series coefficients for n = 1, 2, 3:
-/// c_k = −(−1)^k / ((k − n + 1) k!) for k ≠ n − 1 (0 at the log term k = n − 1).
-/// `COEF_DD` holds k ≤ 5 as double-doubles, `COEF` every k as doubles.
-const COEF: [[f64; KMAX + 1]; 3] = {
-    let mut c = [[0.0; KMAX + 1]; 3];
-    let mut n = 1;
-    while n <= 3 {
-        let mut fact = 1.0;
-        let mut k = 0;
-        while k <= KMAX {
-            if k > 0 {
-                fact *= k as f64;
-            }
-            let d = k as i64 - n as i64 + 1;
-            if d != 0 {
-                let sign = if k % 2 == 0 { -1.0 } else { 1.0 };
-                c[n - 1][k] = sign / (d as f64 * fact);
-            }
-            k += 1;
-        }
-        n += 1;
-    }
-    c
-};
-
-const COEF_DD: [[Dd; 6]; 3] = {
-    let mut c = [[Dd::ZERO; 6]; 3];
-    let mut n = 1;
-    while n <= 3 {
-        let mut fact = 1.0;
-        let mut k = 0;
-        while k < 6 {
-            if k > 0 {
-                fact *= k as f64;
-            }
-            let d = k as i64 - n as i64 + 1;
-            if d != 0 {
-                // (k − n + 1) k! ≤ 600 is exact, so its dd reciprocal is ~2^-106 accurate
-                let r = Dd::recip(d as f64 * fact);
-                c[n - 1][k] = if k % 2 == 0 { r.neg() } else { r };
-            }
-            k += 1;
-        }
-        n += 1;
-    }
-    c
-};
-
-/// ψ(n) = −γ + H_{n−1} for n = 1, 2, 3 in dd.
-const PSI: [Dd; 3] = [
-    EULER_GAMMA.neg(),
-    EULER_GAMMA.neg().add(Dd::from(1.0)),
-    EULER_GAMMA.neg().add(Dd::from(1.5)),
-];
-
-/// The power series for n = 1, 2, 3 and 0 < x ≤ 2, with the terms k ≤ 5
-/// and the log term in dd and the tail k = 6…K in double (Horner), K chosen
-/// from x so that the dropped terms are below 2^-64 of the result.
-fn series_n123(n: usize, x: f64) -> f64 {
-    let c = &COEF[n - 1];
-    let cd = &COEF_DD[n - 1];
-    // (−x)^(n−1)/(n−1)! (ψ(n) − ln x)
-    let lg = PSI[n - 1].add(ln_dd(x).neg());
-    if x < 1e-6 {
-        // x² terms are below 2^-38 of the result: k ≤ 1 in dd, k = 2, 3 in double
-        let head = match n {
-            1 => lg.add_d(x),                     // −γ − ln x + x
-            2 => Dd::from(1.0).add(lg.mul_d(-x)), // 1 − x(ψ(2) − ln x)
-            _ => Dd::from(0.5).add_d(-x),         // 1/2 − x
-        };
-        let x2 = x * x;
-        let rest = match n {
-            1 => x2 * (c[2] + x * c[3]),
-            2 => x2 * (c[2] + x * c[3]),
-            _ => x2 * 0.5 * lg.hi + x2 * x * c[3],
-        };
-        return head.add_d(rest).to_f64();
-    }
-    // x^k in dd, k = 1..=5
-    let (p2, e2) = super::dd::two_prod(x, x);
-    let x2 = Dd::new(p2, e2);
-    let x3 = x2.mul_d(x);
-    let x4 = x2.mul(x2);
-    let x5 = x4.mul_d(x);
-    let pow = [Dd::from(1.0), Dd::from(x), x2, x3, x4, x5];
-    let mut sum = Dd::ZERO;
-    let mut k = 0;
-    while k < 6 {
-        if k == n - 1 {
-            // (−x)^k / k! · lg, k ≤ 2
-            let f = match k {
-                0 => lg,
-                1 => lg.mul_d(-x),
-                _ => lg.mul(x2).mul_d(0.5),
-            };
-            sum = sum.add(f);
-        } else {
-            sum = sum.add(cd[k].mul(pow[k]));
-        }
-        k += 1;
-    }
-    let kmax = if x < 1e-3 {
-        9
-    } else if x < 0.1 {
-        14
-    } else if x < 1.0 {
-        22
-    } else {
-        KMAX
-    };
-    let mut h = 0.0;
-    let mut j = kmax;
-    while j >= 6 {
-        h = c[j] + x * h;
-        j -= 1;
-    }
-    // tail = x^6 · h
-    sum.add_d(x5.hi * x * h).to_f64()
 }
 
 /// The power series for 0 < x ≤ 1, n ≥ 1.
@@ -364,6 +249,18 @@ fn cont_frac(n: i32, x: f64) -> f64 {
 /// ```
 pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     crate::error::ensure_len(out.len(), xs.len())?;
+    let fast = match n {
+        1 => super::expint123::fill::<1>,
+        2 => super::expint123::fill::<2>,
+        3 => super::expint123::fill::<3>,
+        _ => return expn_array_general(n, xs, out),
+    };
+    fast(xs, out);
+    Ok(())
+}
+
+/// [`expn_array`] for n ∉ {1, 2, 3}.
+fn expn_array_general(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     if n < 1 {
         for (o, &x) in out.iter_mut().zip(xs) {
             *o = expn(n, x);

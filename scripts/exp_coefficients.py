@@ -1,9 +1,9 @@
-"""Generator of the coefficients A2..A11 of src/emission/exp.rs (mpmath).
+"""Generator of the coefficients A2..A11 of src/special/exp.rs (mpmath).
 
 e^r = 1 + r q(r) with q of degree 10 interpolating (e^r - 1)/r at the 11
 Chebyshev nodes of |r| <= 1.0001 ln2/2 (near-minimax); prints the maximal
 relative error of 1 + r q(r) (8.5e-18 with mpmath 1.3, 40 digits) and the
-coefficients rounded to double. Run: python tests/emission/exp_coefficients.py
+coefficients rounded to double. Run: python3 scripts/exp_coefficients.py
 """
 import mpmath as mp
 
