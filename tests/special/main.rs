@@ -3,3 +3,4 @@
 mod common;
 
 mod expint;
+mod expint_dense;
