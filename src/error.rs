@@ -57,7 +57,8 @@ impl std::error::Error for Error {}
 
 /// Checks that every value of `xs` is finite.
 pub(crate) fn ensure_finite(xs: &[f64]) -> Result<()> {
-    if xs.iter().all(|x| x.is_finite()) {
+    // a branch-free fold (vectorises; valid input is read to the end anyway)
+    if xs.iter().fold(true, |ok, x| ok & x.is_finite()) {
         Ok(())
     } else {
         Err(Error::NonFinite)
@@ -66,7 +67,11 @@ pub(crate) fn ensure_finite(xs: &[f64]) -> Result<()> {
 
 /// Checks that `xs` is strictly increasing.
 pub(crate) fn ensure_increasing(xs: &[f64]) -> Result<()> {
-    if xs.windows(2).all(|w| w[0] < w[1]) {
+    let ok = xs
+        .iter()
+        .zip(xs.iter().skip(1))
+        .fold(true, |ok, (a, b)| ok & (a < b));
+    if ok {
         Ok(())
     } else {
         Err(Error::NotMonotonic)

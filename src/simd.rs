@@ -95,6 +95,20 @@ pub(crate) fn two_prod<const FMA: bool>(a: f64, b: f64) -> (f64, f64) {
     }
 }
 
+/// √x, correctly rounded: `f64::sqrt` (the vectorisable LLVM intrinsic) with
+/// std, `libm::sqrt` without; the same bits either way (IEEE 754).
+#[inline(always)]
+pub(crate) fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
 /// a · b + c rounded once (only reached where the FMA instruction is enabled).
 #[inline(always)]
 fn fused(a: f64, b: f64, c: f64) -> f64 {

@@ -64,8 +64,8 @@ fn check(
     let t_irr2 = t_irr * t_irr;
     let t_int2 = t_int * t_int;
     Ok(Params {
-        kappa: libm::pow(10.0, lk),
-        gamma: [libm::pow(10.0, lg1), libm::pow(10.0, lg2)],
+        kappa: pow10(lk),
+        gamma: [pow10(lg1), pow10(lg2)],
         alpha,
         t_irr,
         t_int,
@@ -78,21 +78,33 @@ fn check(
 /// `(a, ξ)` with a = (1/γ)(1 + (x/2 − 1) e^(−x)) = (om + (x/2) e)/γ.
 #[inline(always)]
 fn xi_from(gamma: f64, tau: f64, x: f64, e: f64, om: f64, e2: f64) -> (f64, f64) {
-    let a = (om + 0.5 * x * e) / gamma;
+    let a = (om + 0.5 * x * e) * (1.0 / gamma);
     let q = 1.0 - 0.5 * tau * tau;
     (a, 2.0 / 3.0 * (a + gamma * q * e2 + 1.0))
 }
 
-/// (e^(−x), 1 − e^(−x)) for x ≥ 0; e^(−x) = 0 beyond 708 (where
-/// `exp_neg` clamps; every product it enters is then below 1e-300).
+/// (e^(−x), 1 − e^(−x)) for x ≥ 0, taken as (0, 1) beyond x = 700 (every
+/// product e^(−x) enters is then below 1e-300 of ξ).
 #[inline(always)]
 fn exp_pair(x: f64) -> (f64, f64) {
     let (e, om) = crate::special::exp::exp_neg_and_one_minus(-x);
-    if x > 708.0 {
+    if x > 700.0 {
         (0.0, 1.0)
     } else {
         (e, om)
     }
+}
+
+/// 10^v = e^(v ln10) with v ln10 as a double-double h + l (Dekker's exact
+/// product, ln10 in two parts): e^h + e^h l, within 2 ulp of `pow(10, v)`
+/// (tested below) at a third of its cost.
+fn pow10(v: f64) -> f64 {
+    const LN10_HI: f64 = LN_10;
+    const LN10_LO: f64 = -2.170_756_223_382_249_4e-16;
+    let (h, e) = crate::special::dd::two_prod(v, LN10_HI);
+    let l = e + v * LN10_LO;
+    let eh = libm::exp(h);
+    eh + eh * l
 }
 
 /// `(ξ, τ ∂ξ/∂τ, γ ∂ξ/∂γ)` at (γ, τ), the scalar form (same bits as the
@@ -110,21 +122,26 @@ fn xi_deriv(gamma: f64, tau: f64) -> (f64, f64, f64) {
     (xi, tau_dtau, gam_dgam)
 }
 
-/// Layers per chunk of the profile (stack buffers of 5 × 64 values).
-const CHUNK: usize = 64;
+/// Layers per chunk of the profile (stack buffers of 64 values).
+use crate::special::expint123::CHUNK;
 
-/// ξ of one stream over a chunk: x = γτ, then E2 of the chunk
-/// (`expint123::fill`, vectorised), then ξ (vectorised).
-fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], e2: &mut [f64], xi: &mut [f64]) {
+/// ξ of one stream over a chunk (≤ `CHUNK` layers): x = γτ, the two forms
+/// of E2 (`expint123::chunk_parts`), then per layer (vectorised) one
+/// e^(−x) serving both E2 = e^(−x) P(u) and ξ; the same bits as
+/// [`crate::expn`] and [`exp_pair`] (the scalar form of the Jacobian).
+fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], xi: &mut [f64]) {
     for (x, &t) in x.iter_mut().zip(tau) {
         *x = gamma * t;
     }
-    crate::special::expint123::fill::<2>(x, e2);
+    let m = x.len();
+    let (mut poly, mut ser) = ([0.0; CHUNK], [0.0; CHUNK]);
+    crate::special::expint123::chunk_parts::<2>(x, &mut poly[..m], &mut ser[..m]);
     crate::simd::dispatch(XiRow {
         gamma,
         tau,
         x,
-        e2,
+        poly: &poly[..m],
+        ser: &ser[..m],
         xi,
     });
 }
@@ -133,7 +150,8 @@ struct XiRow<'a> {
     gamma: f64,
     tau: &'a [f64],
     x: &'a [f64],
-    e2: &'a [f64],
+    poly: &'a [f64],
+    ser: &'a [f64],
     xi: &'a mut [f64],
 }
 
@@ -141,12 +159,57 @@ impl crate::simd::Kernel for XiRow<'_> {
     type Output = ();
     #[inline(always)]
     fn run<const FMA: bool>(self) {
-        let it = self.tau.iter().zip(self.x).zip(self.e2);
-        for (((&tau, &x), &e2), xi) in it.zip(self.xi.iter_mut()) {
-            let (e, om) = exp_pair(x);
+        use crate::special::expint123::{finish, EXP_M700, X_SERIES};
+        let it = self
+            .tau
+            .iter()
+            .zip(self.x)
+            .zip(self.poly.iter().zip(self.ser));
+        for (((&tau, &x), (&p, &s)), xi) in it.zip(self.xi.iter_mut()) {
+            // e^(700 − x) · e^(−700) beyond 700, as expint123::table
+            let far = x > 700.0;
+            let (es, oms) =
+                crate::special::exp::exp_neg_and_one_minus(if far { 700.0 } else { 0.0 } - x);
+            let e2t = (es * p) * if far { EXP_M700 } else { 1.0 };
+            let e2 = finish::<2>(x, if x < X_SERIES { s } else { e2t });
+            let (e, om) = if far { (0.0, 1.0) } else { (es, oms) };
             *xi = xi_from(self.gamma, tau, x, e, om, e2).1;
         }
     }
+}
+
+/// T = (¾ S)^(1/4) of a chunk (vectorised).
+struct TRow<'a> {
+    q: &'a Params,
+    tau: &'a [f64],
+    xi1: &'a [f64],
+    xi2: &'a [f64],
+    temp: &'a mut [f64],
+}
+
+impl crate::simd::Kernel for TRow<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const FMA: bool>(self) {
+        let q = self.q;
+        let it = self.tau.iter().zip(self.xi1).zip(self.xi2);
+        for (((&tau, &xi1), &xi2), t) in it.zip(self.temp.iter_mut()) {
+            *t = temperature(q, tau, xi1, xi2);
+        }
+    }
+}
+
+/// T = (¾ [T_int⁴ (⅔ + τ) + T_irr⁴ ((1 − α) ξ1 + α ξ2)])^(1/4) and the sum S.
+#[inline(always)]
+fn temperature_and_sum(q: &Params, tau: f64, xi1: f64, xi2: f64) -> (f64, f64) {
+    let s =
+        q.t_int4 * (2.0 / 3.0 + tau) + q.t_irr4 * (1.0 - q.alpha) * xi1 + q.t_irr4 * q.alpha * xi2;
+    (crate::simd::sqrt(crate::simd::sqrt(0.75 * s)), s)
+}
+
+#[inline(always)]
+fn temperature(q: &Params, tau: f64, xi1: f64, xi2: f64) -> f64 {
+    temperature_and_sum(q, tau, xi1, xi2).0
 }
 
 /// The optical depth of layer `i`: κ' (10⁶ p_bar) / g.
@@ -204,32 +267,29 @@ pub fn tp_guillot(
     {
         let m = temp.len().min(p.len());
         let mut tau_b = [0.0; CHUNK];
-        let (mut x, mut e2) = ([0.0; CHUNK], [0.0; CHUNK]);
+        let mut x = [0.0; CHUNK];
         let (mut xi1, mut xi2) = ([0.0; CHUNK], [0.0; CHUNK]);
-        let tau_c = &mut tau_b[..m];
-        for (i, (t, &p)) in tau_c.iter_mut().zip(p).enumerate() {
+        for (i, (t, &p)) in tau_b[..m].iter_mut().zip(p).enumerate() {
             *t = tau(q.kappa, p, gravity, c * CHUNK + i);
         }
-        let (x, e2) = (&mut x[..m], &mut e2[..m]);
+        // ξ over whole vectors of 8 layers (padding τ = 0: finite ξ, unused)
+        let m8 = m.next_multiple_of(8).min(CHUNK);
+        let x = &mut x[..m8];
         if use1 {
-            xi_chunk(g1, tau_c, x, e2, &mut xi1[..m]);
+            xi_chunk(g1, &tau_b[..m8], x, &mut xi1[..m8]);
         }
         if use2 {
-            xi_chunk(g2, tau_c, x, e2, &mut xi2[..m]);
+            xi_chunk(g2, &tau_b[..m8], x, &mut xi2[..m8]);
         } else if q.alpha != 0.0 {
             xi2 = xi1;
         }
-        for (((t, &tau), &xi1), &xi2) in temp
-            .iter_mut()
-            .zip(tau_c.iter())
-            .zip(&xi1[..m])
-            .zip(&xi2[..m])
-        {
-            let s = q.t_int4 * (2.0 / 3.0 + tau)
-                + q.t_irr4 * (1.0 - q.alpha) * xi1
-                + q.t_irr4 * q.alpha * xi2;
-            *t = libm::sqrt(libm::sqrt(0.75 * s));
-        }
+        crate::simd::dispatch(TRow {
+            q: &q,
+            tau: &tau_b[..m],
+            xi1: &xi1[..m],
+            xi2: &xi2[..m],
+            temp,
+        });
     }
     Ok(())
 }
@@ -287,8 +347,7 @@ pub fn tp_guillot_jacobian(
         let tau = tau(q.kappa, p, gravity, i);
         let (xi1, t1, g1) = xi_deriv(q.gamma[0], tau);
         let (xi2, t2, g2) = xi_deriv(q.gamma[1], tau);
-        let s = q.t_int4 * (2.0 / 3.0 + tau) + q.t_irr4 * (1.0 - al) * xi1 + q.t_irr4 * al * xi2;
-        let t = libm::sqrt(libm::sqrt(0.75 * s));
+        let (t, s) = temperature_and_sum(&q, tau, xi1, xi2);
         if let Some(out) = temp.as_deref_mut() {
             if let Some(o) = out.get_mut(i) {
                 *o = t;
@@ -308,4 +367,20 @@ pub fn tp_guillot_jacobian(
         }
     }
     Ok(())
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    #[test]
+    fn pow10_within_2_ulp_of_pow() {
+        let mut worst = 0f64;
+        for i in 0..=200_000 {
+            let v = -12.0 + 24.0 * f64::from(i) / 200_000.0;
+            let (got, want) = (super::pow10(v), 10f64.powf(v));
+            worst = worst.max((got - want).abs() / (want * f64::EPSILON));
+        }
+        println!("pow10: max {worst:.3} (relative, units of EPSILON) vs f64::powf");
+        assert!(worst <= 2.0, "{worst}");
+        assert_eq!(super::pow10(0.0), 1.0);
+    }
 }

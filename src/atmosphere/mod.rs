@@ -21,7 +21,7 @@ fn check_pressure(pressure: &[f64], min: usize) -> crate::Result<()> {
         return Err(Error::BadLength);
     }
     ensure_finite(pressure)?;
-    if pressure.iter().any(|&p| p <= 0.0) {
+    if !pressure.iter().fold(true, |ok, &p| ok & (p > 0.0)) {
         return Err(Error::Domain);
     }
     ensure_increasing(pressure)

@@ -46,7 +46,7 @@ const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
 /// ln 2 − LN2_HI.
 const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 /// e^(−700) rounded to a double (normal: 9.86e-305).
-const EXP_M700: f64 = 9.859_676_543_759_77e-305;
+pub(crate) const EXP_M700: f64 = 9.859_676_543_759_77e-305;
 const TWO54: f64 = 18_014_398_509_481_984.0;
 
 /// k! for k ≤ 20 (exact in double up to 22!).
@@ -229,7 +229,7 @@ pub(crate) fn branch<const N: usize>(x: f64) -> f64 {
 /// `v` for 0 < x < 746; E₁(0) = +∞, Eₙ(0) = 1/(n − 1); 0 for x ≥ 746
 /// (and +∞); NaN for x < 0 or NaN.
 #[inline(always)]
-fn finish<const N: usize>(x: f64, v: f64) -> f64 {
+pub(crate) fn finish<const N: usize>(x: f64, v: f64) -> f64 {
     let at0 = if N == 1 {
         f64::INFINITY
     } else {
@@ -248,33 +248,15 @@ fn finish<const N: usize>(x: f64, v: f64) -> f64 {
 /// `out[i] = Eₙ(xs[i])`, n = 1, 2, 3, at the active SIMD level (bitwise
 /// equal to [`crate::expn`]); `out.len() == xs.len()` is checked by the caller.
 ///
-/// Chunks of [`CHUNK`]: the table variables (vectorised) and the table
-/// polynomials (`simd::table_horner`, explicit gathers) if a lane needs the
-/// tables, the series form if a lane needs it, then the selection and the
-/// special values (vectorised).
+/// Chunks of [`CHUNK`]: [`chunk_parts`], then the selection and the special
+/// values (vectorised).
 pub(crate) fn fill<const N: usize>(xs: &[f64], out: &mut [f64]) {
     for (x, o) in xs.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
         let m = x.len().min(o.len());
         let (x, o) = (&x[..m], &mut o[..m]);
-        let mut j = [0u32; CHUNK];
-        let mut u = [0.0f64; CHUNK];
         let mut poly = [0.0f64; CHUNK];
         let mut ser = [0.0f64; CHUNK];
-        let (small, large) = crate::simd::dispatch(Needs { xs: x });
-        if large {
-            crate::simd::dispatch(Prep {
-                xs: x,
-                j: &mut j[..m],
-                u: &mut u[..m],
-            });
-            crate::simd::table_horner(tab::<N>(), &j[..m], &u[..m], &mut poly[..m]);
-        }
-        if small {
-            crate::simd::dispatch(Series::<N> {
-                xs: x,
-                out: &mut ser[..m],
-            });
-        }
+        chunk_parts::<N>(x, &mut poly[..m], &mut ser[..m]);
         crate::simd::dispatch(Finish::<N> {
             xs: x,
             poly: &poly[..m],
@@ -284,24 +266,64 @@ pub(crate) fn fill<const N: usize>(xs: &[f64], out: &mut [f64]) {
     }
 }
 
-/// Lanes per chunk of [`fill`] (stack buffers of 4 × 64 values).
-const CHUNK: usize = 64;
+/// Lanes per chunk of [`fill`] (stack buffers of 64 values).
+pub(crate) const CHUNK: usize = 64;
 
-/// Whether any lane has 0 < x < 1/4 (series) and any 1/4 ≤ x < 746
-/// (tables): branch-free OR reductions (a branch per lane costs more than
-/// the kernels on random x).
-struct Needs<'a> {
+/// The two forms for one chunk (`x.len() ≤ CHUNK`, `poly` and `ser` as long):
+/// `poly[i]` = the table polynomial P(u) of every lane with 1/4 ≤ x < 746
+/// (row and u vectorised, the polynomials by `simd::table_horner` with
+/// explicit gathers), `ser[i]` = the series form of every lane with
+/// 0 < x < 1/4; other entries are left or hold finite values of no use.
+/// When the series lanes are a prefix (a profile, x increasing) each form
+/// runs only over its own lanes (split at a multiple of 8), else over the
+/// whole chunk.
+pub(crate) fn chunk_parts<const N: usize>(x: &[f64], poly: &mut [f64], ser: &mut [f64]) {
+    let m = x.len().min(poly.len()).min(ser.len()).min(CHUNK);
+    let (x, poly, ser) = (&x[..m], &mut poly[..m], &mut ser[..m]);
+    let (cs, cl) = crate::simd::dispatch(Count { xs: x });
+    let (cs, cl) = (cs as usize, cl as usize);
+    let prefix = cs > 0 && cl > 0 && crate::simd::dispatch(Count { xs: &x[..cs] }).0 as usize == cs;
+    // split at multiples of 8 lanes (full AVX-512 vectors, no scalar
+    // remainders; the lanes of the overlap get both forms)
+    let (s_from, s_to, t_from) = if prefix {
+        (0, cs.next_multiple_of(8).min(m), cs / 8 * 8)
+    } else {
+        (0, m, 0)
+    };
+    if cl > 0 {
+        let mut j = [0u32; CHUNK];
+        let mut u = [0.0f64; CHUNK];
+        let (j, u) = (&mut j[t_from..m], &mut u[t_from..m]);
+        crate::simd::dispatch(Prep {
+            xs: &x[t_from..],
+            j,
+            u,
+        });
+        crate::simd::table_horner(tab::<N>(), j, u, &mut poly[t_from..]);
+    }
+    if cs > 0 {
+        crate::simd::dispatch(Series::<N> {
+            xs: &x[s_from..s_to],
+            out: &mut ser[s_from..s_to],
+        });
+    }
+}
+
+/// Counts of the lanes with 0 < x < 1/4 (series) and with 1/4 ≤ x < 746
+/// (tables): branch-free sums (a branch per lane costs more than the
+/// kernels on random x).
+struct Count<'a> {
     xs: &'a [f64],
 }
 
-impl crate::simd::Kernel for Needs<'_> {
-    type Output = (bool, bool);
+impl crate::simd::Kernel for Count<'_> {
+    type Output = (u32, u32);
     #[inline(always)]
-    fn run<const FMA: bool>(self) -> (bool, bool) {
-        let (mut s, mut t) = (false, false);
+    fn run<const FMA: bool>(self) -> (u32, u32) {
+        let (mut s, mut t) = (0u32, 0u32);
         for &x in self.xs {
-            s |= (x > 0.0) & (x < X_SERIES);
-            t |= (X_SERIES..X_ZERO).contains(&x);
+            s += u32::from((x > 0.0) & (x < X_SERIES));
+            t += u32::from((X_SERIES..X_ZERO).contains(&x));
         }
         (s, t)
     }
