@@ -377,7 +377,11 @@ pub fn planck_wn_2d(wn: &[f64], temp: &[f64], out: &mut [f64]) -> crate::Result<
             *o = planck_one(*o, w, dd_over(C2, t0));
         }
     }
-    fix_nan_rows(wn, temp, out, planck_wn);
+    // NaN needs 0/0: a numerator c₁ν̃³ that underflows (0 < ν̃ < ~1e-100);
+    // otherwise the pass over the whole output is skipped.
+    if wn.iter().fold(false, |t, &w| t | ((w > 0.0) & (w < 1e-90))) {
+        fix_nan_rows(wn, temp, out, planck_wn);
+    }
     Ok(())
 }
 

@@ -294,3 +294,29 @@ fn planck_arrays_reject_bad_input_untouched() {
     );
     assert_eq!(out, [7.0; 6]);
 }
+
+#[test]
+fn planck_2d_equals_scalar_at_tiny_and_ordinary_wavenumbers() {
+    // the 2-D form skips its NaN repair pass unless some 0 < wn < 1e-90
+    // (numerator underflow, 0/0): both cases give the scalar limits
+    let temp = [1.0, 300.0, 1e5];
+    for wn in [
+        vec![5e-324, 1e-300, 1e-95, 1e-80, 1.0, 1000.0],
+        vec![1e-80, 1e-3, 1.0, 1000.0, 1e6],
+        vec![0.0, 1e-3, 1e4],
+    ] {
+        let mut out = vec![0.0; wn.len() * temp.len()];
+        respect::planck_wn_2d(&wn, &temp, &mut out).unwrap();
+        for (l, &t) in temp.iter().enumerate() {
+            for (w, &v) in wn.iter().enumerate() {
+                let (got, want) = (out[l * wn.len() + w], respect::planck_wn(v, t));
+                assert!(!got.is_nan(), "wn {v:e}, T {t}");
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "wn {v:e}, T {t}: {got:e} vs {want:e}"
+                );
+            }
+        }
+    }
+}

@@ -214,3 +214,30 @@ fn expn_array_matches_scalar_and_checks_length() {
     );
     assert_eq!(short, [7.0; 3]);
 }
+
+#[test]
+fn expn_array_sorted_and_mixed_inputs_match_scalar_at_every_level() {
+    // increasing x (a profile: the series lanes are a prefix of each chunk,
+    // split at a multiple of 8), decreasing x, and specials mixed in
+    let inc: Vec<f64> = (0..1000).map(|i| 1e-8 * 1.02f64.powi(i)).collect();
+    let dec: Vec<f64> = inc.iter().rev().cloned().collect();
+    let mut mixed = inc.clone();
+    for (i, v) in mixed.iter_mut().enumerate().step_by(37) {
+        *v = [0.0, f64::NAN, -1.0, f64::INFINITY, 746.0, 5e-324][i % 6];
+    }
+    for level in respect::simd::available() {
+        for xs in [&inc, &dec, &mixed] {
+            for n in 1..=3 {
+                let mut out = vec![0.0; xs.len()];
+                respect::simd::with_level(*level, || expn_array(n, xs, &mut out)).unwrap();
+                for (&x, &o) in xs.iter().zip(&out) {
+                    assert_eq!(
+                        o.to_bits(),
+                        expn(n, x).to_bits(),
+                        "E_{n}({x:e}) at {level:?}"
+                    );
+                }
+            }
+        }
+    }
+}
