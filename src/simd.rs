@@ -289,7 +289,7 @@ pub(crate) const ROW: usize = 13;
 
 /// `out[i] = row[0] + (row[12] + u·(row[1] + u·(… + u·row[11])))` with
 /// `row = tab[j[i] & 127]` and `u = u[i]`, for i < min of the lengths: the
-/// per-lane table polynomial of `special::expint123` (plain multiplies and
+/// per-lane table polynomial of `special::expint_low_order` (plain multiplies and
 /// adds in that order at every level, so the bits of the scalar form).
 pub(crate) fn table_horner(tab: &[[f64; ROW]; 128], j: &[u32], u: &[f64], out: &mut [f64]) {
     let n = j.len().min(u.len()).min(out.len());

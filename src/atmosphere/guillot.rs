@@ -123,10 +123,10 @@ fn xi_deriv(gamma: f64, tau: f64) -> (f64, f64, f64) {
 }
 
 /// Layers per chunk of the profile (stack buffers of 64 values).
-use crate::special::expint123::CHUNK;
+use crate::special::expint_low_order::CHUNK;
 
 /// ξ of one stream over a chunk (≤ `CHUNK` layers): x = γτ, the two forms
-/// of E2 (`expint123::chunk_parts`), then per layer (vectorised) one
+/// of E2 (`expint_low_order::chunk_parts`), then per layer (vectorised) one
 /// e^(−x) serving both E2 = e^(−x) P(u) and ξ; the same bits as
 /// [`crate::expn`] and [`exp_pair`] (the scalar form of the Jacobian).
 fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], xi: &mut [f64]) {
@@ -135,7 +135,7 @@ fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], xi: &mut [f64]) {
     }
     let m = x.len();
     let (mut poly, mut ser) = ([0.0; CHUNK], [0.0; CHUNK]);
-    crate::special::expint123::chunk_parts::<2>(x, &mut poly[..m], &mut ser[..m]);
+    crate::special::expint_low_order::chunk_parts::<2>(x, &mut poly[..m], &mut ser[..m]);
     crate::simd::dispatch(XiRow {
         gamma,
         tau,
@@ -159,14 +159,14 @@ impl crate::simd::Kernel for XiRow<'_> {
     type Output = ();
     #[inline(always)]
     fn run<const FMA: bool>(self) {
-        use crate::special::expint123::{finish, EXP_M700, X_SERIES};
+        use crate::special::expint_low_order::{finish, EXP_M700, X_SERIES};
         let it = self
             .tau
             .iter()
             .zip(self.x)
             .zip(self.poly.iter().zip(self.ser));
         for (((&tau, &x), (&p, &s)), xi) in it.zip(self.xi.iter_mut()) {
-            // e^(700 − x) · e^(−700) beyond 700, as expint123::table
+            // e^(700 − x) · e^(−700) beyond 700, as expint_low_order::table
             let far = x > 700.0;
             let (es, oms) =
                 crate::special::exp::exp_neg_and_one_minus(if far { 700.0 } else { 0.0 } - x);

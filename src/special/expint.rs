@@ -4,8 +4,8 @@
 //! continued fraction); used by the Guillot (2010) profile and hemispheric
 //! fluxes of the ReSpect paper (Cubillos et al. 2021, §2.3).
 //!
-//! Method: n = 1, 2, 3 (the orders the profiles and fluxes use) by the fast
-//! vectorisable kernel of `expint123.rs` (series with a split logarithm below
+//! Method: n = 1 … 4 (the orders the profiles and fluxes use) by the fast
+//! vectorisable kernel of `expint_low_order.rs` (series with a split logarithm below
 //! x = 1/4, mpmath-fitted tables of e^x Eₙ above). Other orders by range:
 //! - 0 < x ≤ 1: the power series
 //!   Eₙ(x) = (−x)^(n−1)/(n−1)! · (ψ(n) − ln x) − Σ_{k≥0, k≠n−1} (−x)^k / ((k−n+1) k!),
@@ -22,7 +22,7 @@
 //! Special cases: E₀(x) = e^(−x)/x; Eₙ(0) = 1/(n−1) for n ≥ 2 and +∞ for
 //! n ≤ 1; Eₙ(+∞) = 0; NaN for n < 0, x < 0 or NaN x.
 //!
-//! `expn_array` runs n = 1, 2, 3 through the vectorised form of the same
+//! `expn_array` runs n = 1 … 4 through the vectorised form of the same
 //! kernel, and the continued-fraction range of other orders in SIMD lanes
 //! (`CfChunk`, runtime dispatch by `crate::simd`) with the scalar arithmetic
 //! lane by lane: the bits of `expn` either way (tested at every level in tests/simd).
@@ -84,9 +84,10 @@ pub fn expn(n: i32, x: f64) -> f64 {
         return exp_neg_times(x, 1.0 / x);
     }
     match n {
-        1 => return super::expint123::branch::<1>(x),
-        2 => return super::expint123::branch::<2>(x),
-        3 => return super::expint123::branch::<3>(x),
+        1 => return super::expint_low_order::branch::<1>(x),
+        2 => return super::expint_low_order::branch::<2>(x),
+        3 => return super::expint_low_order::branch::<3>(x),
+        4 => return super::expint_low_order::branch::<4>(x),
         _ => {}
     }
     if x <= 1.0 {
@@ -250,16 +251,17 @@ fn cont_frac(n: i32, x: f64) -> f64 {
 pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     crate::error::ensure_len(out.len(), xs.len())?;
     let fast = match n {
-        1 => super::expint123::fill::<1>,
-        2 => super::expint123::fill::<2>,
-        3 => super::expint123::fill::<3>,
+        1 => super::expint_low_order::fill::<1>,
+        2 => super::expint_low_order::fill::<2>,
+        3 => super::expint_low_order::fill::<3>,
+        4 => super::expint_low_order::fill::<4>,
         _ => return expn_array_general(n, xs, out),
     };
     fast(xs, out);
     Ok(())
 }
 
-/// [`expn_array`] for n ∉ {1, 2, 3}.
+/// [`expn_array`] for n ∉ {1, 2, 3, 4}.
 fn expn_array_general(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     if n < 1 {
         for (o, &x) in out.iter_mut().zip(xs) {

@@ -227,7 +227,7 @@ fn expn_array_sorted_and_mixed_inputs_match_scalar_at_every_level() {
     }
     for level in respect::simd::available() {
         for xs in [&inc, &dec, &mixed] {
-            for n in 1..=3 {
+            for n in 1..=4 {
                 let mut out = vec![0.0; xs.len()];
                 respect::simd::with_level(*level, || expn_array(n, xs, &mut out)).unwrap();
                 for (&x, &o) in xs.iter().zip(&out) {

@@ -1,4 +1,4 @@
-//! E₁, E₂, E₃ at fresh seeded points against mpmath run live
+//! E₁ … E₄ at fresh seeded points against mpmath run live
 //! (tests/special/expint_dense.py, 40 digits): 4,000 points per order —
 //! log-uniform over [1e-300, 745], uniform over [0, 2] (where the kernel
 //! changes form at 1/4 and its tables are narrowest), and the table interval
@@ -61,7 +61,7 @@ fn points(rng: &mut Xoshiro256PlusPlus) -> Vec<f64> {
 }
 
 #[test]
-fn expn_n123_dense_against_live_mpmath() {
+fn expn_n1234_dense_against_live_mpmath() {
     let Some(py) = python_with_mpmath() else {
         return;
     };
@@ -71,7 +71,7 @@ fn expn_n123_dense_against_live_mpmath() {
     std::fs::create_dir_all(&dir).unwrap();
     let src = dir.join("x.txt");
     let mut s = String::new();
-    for n in 1..=3 {
+    for n in 1..=4 {
         for &x in &xs {
             s.push_str(&format!("{n} {:016x}\n", x.to_bits()));
         }
@@ -85,10 +85,10 @@ fn expn_n123_dense_against_live_mpmath() {
         &[src.to_str().unwrap(), dst.to_str().unwrap()],
     );
     let text = std::fs::read_to_string(&dst).unwrap();
-    let mut worst = [(0.0f64, 0.0f64); 3];
-    let mut errs: [Vec<f64>; 3] = Default::default();
-    let mut arr_in: [Vec<f64>; 3] = Default::default();
-    let mut arr_want: [Vec<f64>; 3] = Default::default();
+    let mut worst = [(0.0f64, 0.0f64); 4];
+    let mut errs: [Vec<f64>; 4] = Default::default();
+    let mut arr_in: [Vec<f64>; 4] = Default::default();
+    let mut arr_want: [Vec<f64>; 4] = Default::default();
     for line in text.lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
         let n: i32 = f[0].parse().unwrap();
@@ -111,7 +111,7 @@ fn expn_n123_dense_against_live_mpmath() {
         arr_in[k].push(x);
         arr_want[k].push(got);
     }
-    for k in 0..3 {
+    for k in 0..4 {
         let v = &mut errs[k];
         v.sort_by(|a, b| a.partial_cmp(b).unwrap());
         println!(

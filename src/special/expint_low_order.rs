@@ -1,6 +1,6 @@
-//! Fast, vectorisable E₁, E₂, E₃ for x ∈ (0, 746) (crate-private), used by
+//! Fast, vectorisable E₁ … E₄ for x ∈ (0, 746) (crate-private), used by
 //! [`crate::expn`], [`crate::expn_array`], the Guillot profile and the
-//! angle-free flux.
+//! angle-free flux (E₃, E₄).
 //!
 //! Source: Abramowitz & Stegun (1964) eq. 5.1.11/5.1.12 (power series with
 //! the logarithm) and §5.1 for Eₙ(x) = ∫₁^∞ e^(−x t) t^(−n) dt; the tables
@@ -16,6 +16,7 @@
 //!   h(x) = −γ − Σ_{k≥1} (−x)^k/(k·k!) to x¹²;
 //!   E₂ = 1 + x (ln x + r(x)), r(x) = −(1 − γ) − Σ_{k≥2} (−1)^k x^(k−1)/((k−1) k!);
 //!   E₃ = (½ − x) + x² (½ (ψ(3) − ln x) + w(x)), w(x) = −Σ_{k≥3} (−1)^k x^(k−2)/((k−2) k!);
+//!   E₄ = ((⅓ − x/2) + x²/2) + x³ ((ln x − ψ(4))/6 + v(x)), v(x) = −Σ_{k≥4} (−1)^k x^(k−3)/((k−3) k!);
 //!   no cancellation beyond a factor 1.4 in any of them for x < 1/4.
 //! - 1/4 ≤ x < 746: x = 2^e m, m ∈ [1, 2); the top three bits q of m pick the
 //!   interval j = 8 (e + 2) + q of width 2^e/8, and e^x Eₙ(x) = P_{n,j}(u),
@@ -26,10 +27,11 @@
 //!   keep their precision until the last rounding.
 //!
 //! Accuracy (tests/special against the 50-digit mpmath tables, normal results):
-//! ≤ 4 ulp for n = 1, 2, 3 over [1e-300, 745]; the test prints the maxima per
-//! range (about 2 ulp) and the medians (≤ 0.5 ulp on log-uniform draws).
+//! ≤ 4 ulp for n = 1, 2, 3 over [1e-300, 745] (tables of tests/data) and
+//! n = 1 … 4 at 4,000 fresh points per order (live mpmath, tests/special/
+//! expint_dense.rs); the tests print the maxima (about 2 ulp) and medians.
 use super::exp::exp_neg;
-use super::expint_tables::{DEG, F1, F2, F3};
+use super::expint_tables::{DEG, F1, F2, F3, F4};
 use crate::simd::{row_horner, ROW};
 
 const _: () = assert!(DEG + 2 == ROW);
@@ -63,11 +65,13 @@ const fn fact(k: usize) -> f64 {
 /// Series coefficients, index i = power of x in the polynomial:
 /// `H[i] = −(−1)^i/(i·i!)` (h(x) = −γ + Σ H[i] xⁱ, i ≥ 1);
 /// `R[i] = −(−1)^(i+1)/(i·(i+1)!)` (r(x) = −(1 − γ) + Σ R[i] xⁱ, i ≥ 1);
-/// `W[i] = −(−1)^(i+2)/(i·(i+2)!)` (w(x) = Σ W[i] xⁱ, i ≥ 1).
+/// `W[i] = −(−1)^(i+2)/(i·(i+2)!)` (w(x) = Σ W[i] xⁱ, i ≥ 1);
+/// `V[i] = −(−1)^(i+3)/(i·(i+3)!)` (v(x) = Σ V[i] xⁱ, i ≥ 1).
 const NSER: usize = 13;
 const H: [f64; NSER] = series_coefs(0);
 const R: [f64; NSER] = series_coefs(1);
 const W: [f64; NSER] = series_coefs(2);
+const V: [f64; NSER] = series_coefs(3);
 
 const fn series_coefs(shift: usize) -> [f64; NSER] {
     let mut c = [0.0; NSER];
@@ -156,7 +160,7 @@ fn poly_tail(c: &[f64; NSER], x: f64) -> f64 {
     p * x + c[1]
 }
 
-/// Eₙ(x), n = 1, 2, 3, for 0 < x < 1/4 (the series form of the header).
+/// Eₙ(x), n = 1 … 4, for 0 < x < 1/4 (the series form of the header).
 #[inline(always)]
 pub(crate) fn series<const N: usize>(x: f64) -> f64 {
     let (k, f, c) = log_split(x);
@@ -169,10 +173,16 @@ pub(crate) fn series<const N: usize>(x: f64) -> f64 {
             let r = x * poly_tail(&R, x) - (1.0 - EULER);
             1.0 + x * (ln_from(k, f, c) + r)
         }
-        _ => {
+        3 => {
             let w = x * poly_tail(&W, x);
             let psi3 = 1.5 - EULER;
             (0.5 - x) + (x * x) * (0.5 * (psi3 - ln_from(k, f, c)) + w)
+        }
+        _ => {
+            let v = x * poly_tail(&V, x);
+            let psi4 = 11.0 / 6.0 - EULER;
+            ((1.0 / 3.0 - 0.5 * x) + 0.5 * (x * x))
+                + (x * x * x) * ((ln_from(k, f, c) - psi4) * (1.0 / 6.0) + v)
         }
     }
 }
@@ -183,7 +193,8 @@ fn tab<const N: usize>() -> &'static [[f64; ROW]; 128] {
     match N {
         1 => &F1,
         2 => &F2,
-        _ => &F3,
+        3 => &F3,
+        _ => &F4,
     }
 }
 
@@ -208,14 +219,14 @@ fn times_exp(x: f64, poly: f64) -> f64 {
     (exp_neg(shift - x) * poly) * scale
 }
 
-/// Eₙ(x), n = 1, 2, 3, for 1/4 ≤ x < 746 (the table form of the header).
+/// Eₙ(x), n = 1 … 4, for 1/4 ≤ x < 746 (the table form of the header).
 #[inline(always)]
 pub(crate) fn table<const N: usize>(x: f64) -> f64 {
     let (j, u) = row_of(x);
     times_exp(x, row_horner(&tab::<N>()[j as usize], u))
 }
 
-/// Eₙ(x), n = 1, 2, 3, for 0 < x < 746 with a branch (scalar callers).
+/// Eₙ(x), n = 1 … 4, for 0 < x < 746 with a branch (scalar callers).
 #[inline]
 pub(crate) fn branch<const N: usize>(x: f64) -> f64 {
     if x < X_SERIES {
@@ -245,7 +256,7 @@ pub(crate) fn finish<const N: usize>(x: f64, v: f64) -> f64 {
     }
 }
 
-/// `out[i] = Eₙ(xs[i])`, n = 1, 2, 3, at the active SIMD level (bitwise
+/// `out[i] = Eₙ(xs[i])`, n = 1 … 4, at the active SIMD level (bitwise
 /// equal to [`crate::expn`]); `out.len() == xs.len()` is checked by the caller.
 ///
 /// Chunks of [`CHUNK`]: [`chunk_parts`], then the selection and the special
