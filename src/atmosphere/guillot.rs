@@ -107,15 +107,14 @@ fn pow10(v: f64) -> f64 {
     eh + eh * l
 }
 
-/// `(ξ, τ ∂ξ/∂τ, γ ∂ξ/∂γ)` at (γ, τ), the scalar form (same bits as the
-/// chunked profile).
-fn xi_deriv(gamma: f64, tau: f64) -> (f64, f64, f64) {
-    let x = gamma * tau;
+/// `(ξ, τ ∂ξ/∂τ, γ ∂ξ/∂γ)` at (γ, τ) from x = γτ, E1(x) and E2(x) (the
+/// same ξ bits as the chunked profile).
+#[inline(always)]
+fn xi_deriv(gamma: f64, tau: f64, x: f64, e1: f64, e2: f64) -> (f64, f64, f64) {
     let (e, om) = exp_pair(x);
-    let e2 = crate::expn(2, x);
     let (a, xi) = xi_from(gamma, tau, x, e, om, e2);
     let q = 1.0 - 0.5 * tau * tau;
-    let xe1 = x * crate::expn(1, x);
+    let xe1 = x * e1;
     let da = tau * e * (1.5 - 0.5 * x);
     let tau_dtau = 2.0 / 3.0 * (da - gamma * (tau * tau * e2 + q * xe1));
     let gam_dgam = 2.0 / 3.0 * (da - a + gamma * q * (e2 - xe1));
@@ -339,31 +338,52 @@ pub fn tp_guillot_jacobian(
         return Err(Error::Domain);
     }
     let al = q.alpha;
-    for (i, (row, &p)) in jac
-        .chunks_exact_mut(GUILLOT_NPARAMS)
-        .zip(pressure)
-        .enumerate()
-    {
-        let tau = tau(q.kappa, p, gravity, i);
-        let (xi1, t1, g1) = xi_deriv(q.gamma[0], tau);
-        let (xi2, t2, g2) = xi_deriv(q.gamma[1], tau);
-        let (t, s) = temperature_and_sum(&q, tau, xi1, xi2);
-        if let Some(out) = temp.as_deref_mut() {
-            if let Some(o) = out.get_mut(i) {
+    let jchunks = jac.chunks_mut(GUILLOT_NPARAMS * CHUNK);
+    for (c, (p, jrows)) in pressure.chunks(CHUNK).zip(jchunks).enumerate() {
+        let m = p.len();
+        let mut tau_b = [0.0; CHUNK];
+        for (i, (t, &p)) in tau_b[..m].iter_mut().zip(p).enumerate() {
+            *t = tau(q.kappa, p, gravity, c * CHUNK + i);
+        }
+        // E1, E2 of both streams over the chunk (vectorised, same bits as expn)
+        let mut x = [[0.0; CHUNK]; 2];
+        let mut e = [[[0.0; CHUNK]; 2]; 2];
+        for (k, (x, e)) in x.iter_mut().zip(e.iter_mut()).enumerate() {
+            for (x, &t) in x[..m].iter_mut().zip(&tau_b[..m]) {
+                *x = q.gamma[k] * t;
+            }
+            let [e1, e2] = e;
+            crate::special::expint_low_order::fill::<1>(&x[..m], &mut e1[..m]);
+            crate::special::expint_low_order::fill::<2>(&x[..m], &mut e2[..m]);
+        }
+        let ([x1, x2], [[e11, e21], [e12, e22]]) = (&x, &e);
+        let s1 = x1.iter().zip(e11).zip(e21);
+        let s2 = x2.iter().zip(e12).zip(e22);
+        let rows = jrows.chunks_exact_mut(GUILLOT_NPARAMS).zip(&tau_b[..m]);
+        for (i, ((row, &tau), (((&x1, &e11), &e21), ((&x2, &e12), &e22)))) in
+            rows.zip(s1.zip(s2)).enumerate()
+        {
+            let (xi1, t1, g1) = xi_deriv(q.gamma[0], tau, x1, e11, e21);
+            let (xi2, t2, g2) = xi_deriv(q.gamma[1], tau, x2, e12, e22);
+            let (t, s) = temperature_and_sum(&q, tau, xi1, xi2);
+            if let Some(o) = temp
+                .as_deref_mut()
+                .and_then(|out| out.get_mut(c * CHUNK + i))
+            {
                 *o = t;
             }
-        }
-        let f = t / (4.0 * s);
-        let ds = [
-            LN_10 * (q.t_int4 * tau + q.t_irr4 * ((1.0 - al) * t1 + al * t2)),
-            LN_10 * q.t_irr4 * (1.0 - al) * g1,
-            LN_10 * q.t_irr4 * al * g2,
-            q.t_irr4 * (xi2 - xi1),
-            4.0 * q.t_irr * q.t_irr * q.t_irr * ((1.0 - al) * xi1 + al * xi2),
-            4.0 * q.t_int * q.t_int * q.t_int * (2.0 / 3.0 + tau),
-        ];
-        for (r, d) in row.iter_mut().zip(ds) {
-            *r = f * d;
+            let f = t / (4.0 * s);
+            let ds = [
+                LN_10 * (q.t_int4 * tau + q.t_irr4 * ((1.0 - al) * t1 + al * t2)),
+                LN_10 * q.t_irr4 * (1.0 - al) * g1,
+                LN_10 * q.t_irr4 * al * g2,
+                q.t_irr4 * (xi2 - xi1),
+                4.0 * q.t_irr * q.t_irr * q.t_irr * ((1.0 - al) * xi1 + al * xi2),
+                4.0 * q.t_int * q.t_int * q.t_int * (2.0 / 3.0 + tau),
+            ];
+            for (r, d) in row.iter_mut().zip(ds) {
+                *r = f * d;
+            }
         }
     }
     Ok(())

@@ -845,3 +845,34 @@ fn guillot_shortcuts_change_nothing() {
         assert_eq!(t, tj, "{theta:?}");
     }
 }
+
+#[test]
+fn guillot_profile_and_jacobian_agree_over_several_chunks() {
+    // 200 layers = 4 chunks of the vectorised profile (64, 64, 64, 8); the
+    // Jacobian's profile must be the profile bit for bit, in every stream
+    // shortcut (α = 0, α = 1, γ1 = γ2) and with gravity
+    let p = grid(200);
+    let g = gravity(200);
+    let mut rng = Rng(7);
+    for k in 0..40 {
+        let mut theta = guillot_prior(&mut rng);
+        match k % 4 {
+            0 => theta[3] = 0.0,
+            1 => theta[3] = 1.0,
+            2 => theta[2] = theta[1],
+            _ => {}
+        }
+        let grav = if k % 2 == 0 { None } else { Some(&g[..]) };
+        let mut jac = vec![0.0; 200 * 6];
+        let (mut t, mut t2) = (vec![0.0; 200], vec![0.0; 200]);
+        tp_guillot_jacobian(&p, &theta, grav, Some(&mut t), &mut jac).unwrap();
+        tp_guillot(&p, &theta, grav, &mut t2).unwrap();
+        assert_eq!(t, t2, "{theta:?}");
+        assert!(jac.iter().all(|v| v.is_finite()));
+        // the last chunk alone gives the same layers as the full grid
+        let mut t3 = vec![0.0; 8];
+        let grav3 = grav.map(|g| &g[192..]);
+        tp_guillot(&p[192..], &theta, grav3, &mut t3).unwrap();
+        assert_eq!(&t2[192..], &t3[..]);
+    }
+}
