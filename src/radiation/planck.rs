@@ -9,10 +9,13 @@
 //! mpmath in scripts/gen_reference.py and checked by a test), so the
 //! argument error is not amplified by x in the Wien limit.
 //! - x < 700: B = c₁ν̃³ / expm1(x), with a branch-free expm1 of the dd
-//!   argument (`expm1_dd`: reduction by ln 2 in dd, Taylor polynomial,
-//!   compensated reconstruction; accurate in the Rayleigh–Jeans limit,
-//!   where expm1(x) ≈ x, and vectorisable in the 2-D loop, whose rows run
-//!   at the SIMD level chosen at run time by `crate::simd`, same bits);
+//!   argument: for x < 0.7 `expm1_dd` (reduction by ln 2 in dd, Taylor
+//!   polynomial, compensated reconstruction; accurate in the Rayleigh–Jeans
+//!   limit, where expm1(x) ≈ x), for x ≥ 0.7 the shorter
+//!   `special::exp::expm1_pos_dd` ((2^n − 1) + 2^n s, both terms exact, one
+//!   rounding at the result's scale); both vectorise in the 2-D loop, whose
+//!   rows run at the SIMD level chosen at run time by `crate::simd` (same
+//!   bits; a row whose x all lie on one side of 0.7 runs one form only);
 //! - x ≥ 700: B = c₁ν̃³ e^(−x) with e^(−x) = 2^(−j) e^(−r), r = x − j ln 2 in
 //!   dd, the power of two applied last, so values down to the subnormal range
 //!   are returned (no inf/NaN for x up to 1e6 and beyond; 0 only where the
@@ -134,12 +137,26 @@ fn expm1_dd(x_hi: f64, x_lo: f64) -> f64 {
     hi + (lo + s * tail)
 }
 
+/// Above this x the Planck rows use the shorter `exp::expm1_pos_dd` (no
+/// cancellation left to compensate: e^x − 1 ≥ 1.01), below it `expm1_dd`.
+const X_FAST: f64 = 0.7;
+
+/// expm1(x_hi + x_lo) for 0 ≤ x_hi < 700: the form of [`X_FAST`].
+#[inline(always)]
+fn expm1_any(x_hi: f64, x_lo: f64) -> f64 {
+    if x_hi >= X_FAST {
+        crate::special::exp::expm1_pos_dd(x_hi, x_lo)
+    } else {
+        expm1_dd(x_hi, x_lo)
+    }
+}
+
 /// num / expm1(x) for x = x_hi + x_lo ≥ 0 and a finite num ≥ 0 (the Planck
 /// quotient); returns also expm1(x) (+∞ on the Wien path).
 #[inline(always)]
 fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
     if x_hi < 700.0 {
-        num / expm1_dd(x_hi, x_lo)
+        num / expm1_any(x_hi, x_lo)
     } else if x_hi < X_ZERO {
         let (m, j) = exp_neg_split(x_hi, x_lo);
         // keep m·num normal before the final power of two
@@ -471,11 +488,26 @@ impl crate::simd::Kernel for PlanckRow<'_> {
             wn_max,
         } = self;
         let c = dd_over(C2, t);
-        if wn_min > 0.0 && c.hi * wn_max < 700.0 {
+        if c.hi * wn_min >= X_FAST && c.hi * wn_max < 700.0 {
+            // every x in [0.7, 700): the short expm1
+            for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+                let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
+                *o = n / crate::special::exp::expm1_pos_dd(p, e + c.lo * w);
+            }
+        } else if wn_min > 0.0 && c.hi * wn_max < X_FAST {
             for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
                 // dd_times(c, w)
                 let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
                 *o = n / expm1_dd(p, e + c.lo * w);
+            }
+        } else if wn_min > 0.0 && c.hi * wn_max < 700.0 {
+            // both forms, selected per element (branch-free)
+            for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+                let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
+                let lo = e + c.lo * w;
+                let fast = crate::special::exp::expm1_pos_dd(if p >= X_FAST { p } else { 1.0 }, lo);
+                let slow = expm1_dd(p, lo);
+                *o = n / if p >= X_FAST { fast } else { slow };
             }
         } else {
             for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {

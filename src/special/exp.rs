@@ -50,6 +50,31 @@ fn exp_parts(x: f64) -> (f64, f64) {
     // s = e^r − 1 = r + r² (A2 + A3 r + … + A11 r⁹) (near-minimax on
     // |r| ≤ ln2/2, relative error 8.5e-18) with P in Estrin's form: short
     // dependency chains, since the loops are latency- and port-bound.
+    let s = expm1_reduced(r);
+    // 2^n from the integer held in t's mantissa (n ≥ −1022 after the clamp)
+    let k = t.to_bits().wrapping_sub(MAGIC.to_bits());
+    (f64::from_bits(k.wrapping_add(1023) << 52), s)
+}
+
+/// e^(x_hi + x_lo) − 1 for 0.5 ≤ x_hi < 709 and |x_lo| ≤ ulp(x_hi) (a
+/// double-double argument), as (2^n − 1) + 2^n s with the reduction
+/// r = (x_hi − n·ln2_hi) + (x_lo − n·ln2_lo) and e^r = 1 + s as in
+/// [`exp_neg`]: 2^n − 1 and 2^n s are exact (1 ≤ n ≤ 1023), so the result
+/// is rounded once at its own scale (≤ 1.5 ulp; used by the Planck rows).
+#[inline(always)]
+pub(crate) fn expm1_pos_dd(x_hi: f64, x_lo: f64) -> f64 {
+    let t = x_hi * LOG2E + MAGIC;
+    let nf = t - MAGIC;
+    let r = (x_hi - nf * LN2_HI) + (x_lo - nf * LN2_LO);
+    let s = expm1_reduced(r);
+    let k = t.to_bits().wrapping_sub(MAGIC.to_bits());
+    let two_n = f64::from_bits(k.wrapping_add(1023) << 52);
+    (two_n - 1.0) + two_n * s
+}
+
+/// e^r − 1 for |r| ≤ ln2/2 (+ rounding): r + r² P(r), P in Estrin's form.
+#[inline(always)]
+fn expm1_reduced(r: f64) -> f64 {
     let r2 = r * r;
     let r4 = r2 * r2;
     let r8 = r4 * r4;
@@ -61,9 +86,7 @@ fn exp_parts(x: f64) -> (f64, f64) {
     let q0 = p01 + p23 * r2;
     let q1 = p45 + p67 * r2;
     let p = (q0 + q1 * r4) + p89 * r8;
-    // 2^n from the integer held in t's mantissa (n ≥ −1022 after the clamp)
-    let k = t.to_bits().wrapping_sub(MAGIC.to_bits());
-    (f64::from_bits(k.wrapping_add(1023) << 52), r + r2 * p)
+    r + r2 * p
 }
 
 /// e^x for x ≤ 0 (see the module header).
