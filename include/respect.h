@@ -441,9 +441,10 @@ respect_status respect_planck_wl_2d(const double *wl_um, size_t nwave, const dou
 // +inf for n ≤ 1; NaN for n < 0, x < 0 or NaN x.
 double respect_expn(int32_t n, double x);
 
-// Fills `out[i] = E_n(x[i])` for `i < len` (invalid x give NaN elements).
-// NULL → NULL_POINTER, len = 0 → BAD_LENGTH, overlap → OVERLAP; `out`
-// untouched on error.
+// Fills `out[i] = E_n(x[i])` for `i < len` (the bits of `respect_expn`;
+// x = 0 gives E_n(0), +inf gives 0). NULL → NULL_POINTER, len = 0 →
+// BAD_LENGTH, overlap → OVERLAP, a NaN x → NON_FINITE, n < 0 or an x < 0
+// (−inf included) → DOMAIN; `out` untouched on error.
 //
 // # Safety
 // `x` and `out` must point to `len` doubles each (NULL is reported).

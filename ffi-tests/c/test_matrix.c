@@ -2289,7 +2289,7 @@ static void matrix_expn_array(void) {
     expn_array_reset(); expn_array_snap();
     expect(expn_array_call(-1, k, -1, 0.0), (respect_status)want[k], expn_array_untouched(), "respect_expn_array", __LINE__);
   } }
-  { static const int want[3] = {0, 0, 0}; static const size_t pos[] = {0, 2};
+  { static const int want[3] = {3, 0, 4}; static const size_t pos[] = {0, 2};
     for (k = 0; k < 2; k++) for (j = 0; j < 3; j++) {
     expn_array_reset(); expn_array_x[pos[k]] = NF[j]; expn_array_snap();
     expect(expn_array_call(-1, -1, -1, 0.0), (respect_status)want[j], expn_array_untouched(), "respect_expn_array", __LINE__);

@@ -370,12 +370,12 @@ SPECS = {
         cases=[("temp = 0", {"temp": I([0.0, 1500.0, 2000.0])}, ERR_DOMAIN),
                ("wl = 0", {"wl_um": I([0.0, 10.0])}, ERR_DOMAIN), ("wl < 0", {"wl_um": I([-1.0, 10.0])}, ERR_DOMAIN),
                ("nwave * nlayers overflows", {"nwave": 2**63}, ERR_BAD_LENGTH)]),
-    # elementwise like respect_expn: NaN (n < 0, x < 0, NaN x) and inf (E_n(0),
-    # n <= 1) are values, not errors
+    # NaN x -> NON_FINITE, n < 0 or x < 0 -> DOMAIN; E_n(+inf) = 0 and
+    # E_1(0) = +inf are values
     "respect_expn_array": spec(
         dict(n=1, x=I([0.5, 1.0, 2.0]), len=3, out=O(3)),
-        nonfinite={"x": OK}, finite=False,
-        cases=[("n < 0", {"n": -1}, OK), ("x < 0", {"x": I([0.5, -1.0, 2.0])}, OK),
+        nonfinite={"x": {INF: OK, -INF: ERR_DOMAIN}}, finite=False,
+        cases=[("n < 0", {"n": -1}, ERR_DOMAIN), ("x < 0", {"x": I([0.5, -1.0, 2.0])}, ERR_DOMAIN),
                ("E_1(0) is infinite", {"x": I([0.0, 1.0, 2.0])}, OK), ("E_2(0) = 1", {"n": 2, "x": I([0.0, 1.0, 2.0])}, OK)]),
 }
 

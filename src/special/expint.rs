@@ -236,20 +236,37 @@ fn cont_frac(n: i32, x: f64) -> f64 {
     q / p
 }
 
-/// Fills `out[i] = Eₙ(xs[i])` (see [`expn`]); invalid values give NaN
-/// elements, as in the scalar function, and the same bits. For n ≥ 1 the
-/// continued fraction of the elements that need it runs 64 at a time in SIMD
-/// lanes (runtime dispatch, `crate::simd`).
+/// Fills `out[i] = Eₙ(xs[i])` (see [`expn`]), the same bits as the scalar
+/// function. n = 1 … 4 run the vectorised kernel of `expint_low_order.rs`;
+/// for other n ≥ 1 the continued fraction of the elements that need it runs
+/// 64 at a time in SIMD lanes (runtime dispatch, `crate::simd`).
+/// `x = 0` gives Eₙ(0) (+∞ for n ≤ 1), `x = +∞` gives 0.
 ///
-/// Errors: `BadLength` when `out.len() != xs.len()` (then `out` is untouched).
+/// Errors (`out` untouched): `BadLength` when `out.len() != xs.len()`,
+/// `Domain` for n < 0 or an x < 0 (−∞ included), `NonFinite` for a NaN x.
 ///
 /// ```
 /// let mut out = [0.0; 2];
 /// respect::expn_array(2, &[0.0, 1.0], &mut out).unwrap();
 /// assert_eq!(out, [1.0, respect::expn(2, 1.0)]);
+/// assert_eq!(respect::expn_array(2, &[f64::NAN, 1.0], &mut out), Err(respect::Error::NonFinite));
+/// assert_eq!(respect::expn_array(2, &[-1.0, 1.0], &mut out), Err(respect::Error::Domain));
 /// ```
 pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     crate::error::ensure_len(out.len(), xs.len())?;
+    if n < 0 {
+        return Err(crate::Error::Domain);
+    }
+    // one branch-free pass: NaN before negative
+    let (nan, neg) = xs
+        .iter()
+        .fold((false, false), |(a, b), &x| (a | x.is_nan(), b | (x < 0.0)));
+    if nan {
+        return Err(crate::Error::NonFinite);
+    }
+    if neg {
+        return Err(crate::Error::Domain);
+    }
     let fast = match n {
         1 => super::expint_low_order::fill::<1>,
         2 => super::expint_low_order::fill::<2>,

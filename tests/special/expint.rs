@@ -201,11 +201,27 @@ fn expn_special_cases() {
 
 #[test]
 fn expn_array_matches_scalar_and_checks_length() {
-    let xs = [0.0, 1e-300, 0.5, 1.0, 2.0, 700.0, 745.0, -1.0, f64::NAN];
-    let mut out = [0.0; 9];
+    let xs = [0.0, 1e-300, 0.5, 1.0, 2.0, 700.0, 745.0, f64::INFINITY];
+    let mut out = [0.0; 8];
     expn_array(2, &xs, &mut out).unwrap();
     for (o, &x) in out.iter().zip(&xs) {
-        assert!(o.to_bits() == expn(2, x).to_bits() || (o.is_nan() && expn(2, x).is_nan()));
+        assert_eq!(o.to_bits(), expn(2, x).to_bits());
+    }
+    // invalid input: a status, out untouched (the scalar function gives NaN)
+    for (n, bad, e) in [
+        (2, f64::NAN, respect::Error::NonFinite),
+        (2, -1.0, respect::Error::Domain),
+        (2, f64::NEG_INFINITY, respect::Error::Domain),
+        (-1, 1.0, respect::Error::Domain),
+        (7, f64::NAN, respect::Error::NonFinite),
+    ] {
+        let mut o = [7.0; 3];
+        assert_eq!(
+            expn_array(n, &[1.0, bad, 2.0], &mut o),
+            Err(e),
+            "n {n} x {bad}"
+        );
+        assert_eq!(o, [7.0; 3]);
     }
     let mut short = [7.0; 3];
     assert_eq!(
@@ -223,7 +239,7 @@ fn expn_array_sorted_and_mixed_inputs_match_scalar_at_every_level() {
     let dec: Vec<f64> = inc.iter().rev().cloned().collect();
     let mut mixed = inc.clone();
     for (i, v) in mixed.iter_mut().enumerate().step_by(37) {
-        *v = [0.0, f64::NAN, -1.0, f64::INFINITY, 746.0, 5e-324][i % 6];
+        *v = [0.0, 800.0, 1e-320, f64::INFINITY, 746.0, 5e-324][i % 6];
     }
     for level in respect::simd::available() {
         for xs in [&inc, &dec, &mixed] {
