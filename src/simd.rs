@@ -283,6 +283,28 @@ pub fn with_level<R>(level: SimdLevel, f: impl FnOnce() -> R) -> R {
     imp::with_level(level, f)
 }
 
+/// `y[i] += a · x[i]` (plain multiply and add: the same bits at every level)
+/// at the active SIMD level; the disk integration's wavelength loops.
+pub(crate) fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    dispatch(Axpy { a, x, y });
+}
+
+struct Axpy<'a> {
+    a: f64,
+    x: &'a [f64],
+    y: &'a mut [f64],
+}
+
+impl Kernel for Axpy<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const FMA: bool>(self) {
+        for (y, &x) in self.y.iter_mut().zip(self.x) {
+            *y += self.a * x;
+        }
+    }
+}
+
 /// Columns of a fast-E_n table row: 12 polynomial coefficients (u⁰ … u¹¹)
 /// and the low part of the constant term.
 pub(crate) const ROW: usize = 13;

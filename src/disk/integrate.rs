@@ -160,9 +160,7 @@ pub fn disk_flux_exact(
             let mut k = 0;
             slice_cells(grid, nslice, per, s, p, |_, wt| {
                 if let Some(ik) = ib.get(k * nwave..(k + 1) * nwave) {
-                    for (r, &i) in row.iter_mut().zip(ik) {
-                        *r += wt * i;
-                    }
+                    crate::simd::axpy(wt, ik, row);
                 }
                 k += 1;
             });
@@ -290,9 +288,7 @@ pub fn disk_flux_nodes(
                 add_lagrange(nodes, &bary[..nnode], mu, wt, &mut a[..nnode])
             });
             for (&ak, ik) in a[..nnode].iter().zip(is.chunks_exact(nwave)) {
-                for (r, &i) in row.iter_mut().zip(ik) {
-                    *r += ak * i;
-                }
+                crate::simd::axpy(ak, ik, row);
             }
         }
     }

@@ -250,3 +250,21 @@ fn expn_array_bitwise_equal_to_scalar_at_every_level() {
         });
     }
 }
+
+#[test]
+fn disk_flux_nodes_identical() {
+    // the wavelength loops run through simd::axpy (dispatched)
+    let grid = respect::DiskGrid::new(8, 16).unwrap();
+    let (nslice, nwave) = (4, 37);
+    let nodes = [0.1, 0.5, 0.9];
+    let inodes: Vec<f64> = uniform(nslice * nodes.len() * nwave, 5)
+        .iter()
+        .map(|u| 1.0 + u)
+        .collect();
+    let phase = [0.0, 0.2, 0.5, 0.77];
+    same_at_every_level("disk_flux_nodes", || {
+        let mut out = vec![0.0; phase.len() * nwave];
+        respect::disk_flux_nodes(&grid, nslice, &nodes, &inodes, nwave, &phase, &mut out).unwrap();
+        bits(&out)
+    });
+}
