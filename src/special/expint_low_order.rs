@@ -7,9 +7,10 @@
 //! are Chebyshev interpolants of e^x Eₙ(x) computed with mpmath
 //! (scripts/gen_expint_tables.py → expint_tables.rs).
 //!
-//! Method (every step branch-free, table rows picked by bit arithmetic, so a
-//! loop over it vectorises under `crate::simd` dispatch; no FMA, so every SIMD
-//! level gives the same bits):
+//! Method (every step branch-free, table rows picked by bit arithmetic, so
+//! the array loops vectorise under `crate::simd` dispatch, the table
+//! polynomials with explicit gathers in `simd::table_horner`; no FMA, so
+//! every SIMD level gives the same bits as the scalar [`branch`]):
 //! - x < 1/4, the series with ln x split as k ln2 + log(1 + f) (fdlibm's
 //!   s = f/(2 + f) form, atanh series to s²⁰):
 //!   E₁ = −k·ln2_hi + [(h(x) − f − k·ln2_lo) + (f²/2 − s(f²/2 + R))],
