@@ -126,6 +126,48 @@ fn every_header_kernel_is_in_the_table() {
     );
 }
 
+/// The functions declared in include/respect.h (without the `respect_`
+/// prefix): the declaration lines `<type> [*]respect_<name>(...);`.
+fn header_functions() -> Vec<&'static str> {
+    let header = include_str!("../../include/respect.h");
+    header
+        .lines()
+        .filter(|l| !l.starts_with("//") && !l.starts_with('#') && l.trim_end().ends_with(");"))
+        .filter_map(|l| {
+            let decl = &l[..l.find('(')?];
+            let name = decl.rsplit([' ', '*']).next()?;
+            name.strip_prefix("respect_")
+        })
+        .collect()
+}
+
+/// ffi-tests/c/test_threads.c (8 pthreads) has one `X(name, ...)` line per
+/// header function, status_message and version included.
+#[test]
+fn every_header_function_is_in_the_c_table() {
+    let c = include_str!("../../ffi-tests/c/test_threads.c");
+    let rows: Vec<&str> = c
+        .lines()
+        .filter_map(|l| l.trim_start().strip_prefix("X(")?.split(',').next())
+        .collect();
+    let header = header_functions();
+    assert!(
+        header.len() > 40,
+        "header parse found {} functions",
+        header.len()
+    );
+    let missing: Vec<_> = header.iter().filter(|n| !rows.contains(n)).collect();
+    assert!(
+        missing.is_empty(),
+        "header functions missing from ffi-tests/c/test_threads.c: {missing:?}"
+    );
+    let unknown: Vec<_> = rows.iter().filter(|r| !header.contains(r)).collect();
+    assert!(
+        unknown.is_empty(),
+        "test_threads.c rows not in the header: {unknown:?}"
+    );
+}
+
 #[test]
 fn eight_threads_bit_identical_to_serial() {
     let serial: Vec<Vec<Vec<u64>>> = (0..THREADS * ROUNDS)
