@@ -10,7 +10,9 @@
 //! J′ to 1e-13 rad; other intervals are split, down to 1e-9 rad, where the
 //! endpoints bound J to O(M3 h³). No grid search; no allocation.
 //!
-//! Special cases: odd k ≥ 3 must be 0 (`Nullspace`); order ≤ 4. Tested:
+//! Special cases: odd k ≥ 3 must be 0 (`Nullspace`); order ≤ 4; harmonics
+//! near f64::MAX are scaled down by 2^-16 and tiny ones (Σ r_k < 2^-800,
+//! subnormal derivatives) up by 2^600 for the search (exact). Tested:
 //! the minimum agrees with a refined dense grid search to 1e-12
 //! (tests/fourier/physical.rs).
 
@@ -18,6 +20,10 @@ use super::map::{map_coefficients, n_coef, MAX_COEF, MAX_ORDER};
 use crate::error::Error;
 use crate::Result;
 use core::f64::consts::PI;
+
+/// Below this Σ√(a_k² + b_k²) (2^-800) the harmonics are rescaled before the
+/// search (see `Trig::minimum`); 2^-800 · 2^-30 (h ≥ 1e-9) is still normal.
+const TINY: f64 = 1.499696813895631e-241;
 
 /// Map coefficients `[a0, a1, b1, …]` and their derivatives' evaluation.
 pub(crate) struct Trig {
@@ -82,6 +88,22 @@ impl Trig {
                 return (phi, v * SCALE);
             }
             return (0.0, f64::NAN);
+        }
+        if m1 < TINY {
+            // Harmonics so small that J′, J″ and the bounds M2·h/2, M3·h/2
+            // are subnormal: their lost precision defeats every certificate
+            // and the subdivision visits ~2^32 intervals (found by fuzzing:
+            // 10+ s for one call). Locate the minimum of the harmonics
+            // scaled by 2^600 (exact for subnormals too; a0 does not move the
+            // minimum), then evaluate J there with the given coefficients.
+            const UP: f64 = 4.149515568880993e180; // 2^600
+            let n = n_coef(self.order);
+            let mut m = [0.0; MAX_COEF];
+            for (d, s) in m[1..n].iter_mut().zip(&self.m[1..n]) {
+                *d = s * UP;
+            }
+            let (phi, _) = Trig::new(&m[..n], self.order).minimum();
+            return (phi, self.eval(phi).0);
         }
         const NBASE: usize = 16;
         const HMIN: f64 = 1e-9;

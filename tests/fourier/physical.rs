@@ -72,6 +72,48 @@ fn exact_minimum_matches_dense_grid() {
     assert!((m - (1.0 - 4.0 / PI * 0.5)).abs() < 1e-15);
 }
 
+/// Regression (found by fuzzing `fourier`): harmonics so small that J′ and
+/// J″ are subnormal defeated every certificate of the subdivision (~2^32
+/// intervals, 13 s for one call in a debug build). The minimum must lie where
+/// the same map scaled by 2^600 (exact) has its minimum, by a dense grid.
+#[test]
+fn tiny_harmonics_minimum() {
+    let up = 2f64.powi(600);
+    for (c, order) in [
+        // the fuzzer's input
+        (
+            &[
+                2.45387593591015e-310,
+                2.405e-320,
+                0.0,
+                5e-324,
+                0.0,
+                0.0,
+                0.0,
+                1.3e-322,
+                0.0,
+            ][..],
+            4,
+        ),
+        (&[1.0, 1e-315, -3e-316, 0.0, 2e-317][..], 2),
+        (&[0.0, 3e-300, 1e-301, -1e-300, 0.0][..], 2),
+    ] {
+        let (phi, jmin) = map_minimum(c, order).unwrap();
+        let mut at = [0.0];
+        longitude_map(c, order, &[phi], &mut at).unwrap();
+        assert_eq!(at[0], jmin, "{c:?}");
+        let s: Vec<f64> = c.iter().map(|v| v * up).collect();
+        longitude_map(&s, order, &[phi], &mut at).unwrap();
+        let g = grid_min(&s, order);
+        let scale = s[1..].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!(
+            at[0] - g < 1e-12 * scale,
+            "{c:?}: J(phi) {} above the grid minimum {g} (scaled by 2^600)",
+            at[0]
+        );
+    }
+}
+
 #[test]
 fn nonnegative_fraction_converges() {
     // a map whose minimum is ≈ 0.3 σ above zero: a sizeable fraction of draws goes negative
