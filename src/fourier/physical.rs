@@ -32,20 +32,33 @@ pub(crate) struct Trig {
 }
 
 impl Trig {
+    /// `mapcoef` holds the n_coef(order) map coefficients (order ≤ MAX_ORDER).
     pub(crate) fn new(mapcoef: &[f64], order: usize) -> Self {
         let mut m = [0.0; MAX_COEF];
-        m[..n_coef(order)].copy_from_slice(mapcoef);
-        Trig { m, order }
+        for (d, s) in m.iter_mut().zip(mapcoef.iter().take(n_coef(order))) {
+            *d = *s;
+        }
+        Trig {
+            m,
+            order: order.min(MAX_ORDER),
+        }
+    }
+    /// (k, a_k, b_k) for k = 1..=order (no index can fail: m has MAX_COEF
+    /// elements and order ≤ MAX_ORDER).
+    fn harmonics(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        self.m[1..]
+            .chunks_exact(2)
+            .take(self.order)
+            .enumerate()
+            .map(|(i, ab)| ((i + 1) as f64, ab[0], ab[1]))
     }
     /// (J, J′, J″) at φ.
     fn eval(&self, phi: f64) -> (f64, f64, f64) {
         let (s1, c1) = libm::sincos(phi);
         let (mut s, mut c) = (0.0, 1.0);
         let (mut j0, mut j1, mut j2) = (self.m[0], 0.0, 0.0);
-        for k in 1..=self.order {
+        for (kf, a, b) in self.harmonics() {
             let (sk, ck) = (s * c1 + c * s1, c * c1 - s * s1);
-            let (a, b) = (self.m[2 * k - 1], self.m[2 * k]);
-            let kf = k as f64;
             j0 += a * ck + b * sk;
             j1 += kf * (b * ck - a * sk);
             j2 -= kf * kf * (a * ck + b * sk);
@@ -56,9 +69,8 @@ impl Trig {
     }
     fn bounds(&self) -> (f64, f64, f64) {
         let (mut m1, mut m2, mut m3) = (0.0, 0.0, 0.0);
-        for k in 1..=self.order {
-            let r = libm::hypot(self.m[2 * k - 1], self.m[2 * k]);
-            let kf = k as f64;
+        for (kf, a, b) in self.harmonics() {
+            let r = libm::hypot(a, b);
             m1 += r;
             m2 += kf * kf * r;
             m3 += kf * kf * kf * r;
@@ -78,13 +90,9 @@ impl Trig {
             // subdivision would visit ~2^33 intervals. Solve the problem
             // scaled by 2^-16 (exact) when the coefficients are finite.
             const SCALE: f64 = 65536.0;
-            let n = n_coef(self.order);
-            if self.m[..n].iter().all(|v| v.is_finite()) {
-                let mut m = [0.0; MAX_COEF];
-                for (d, s) in m[..n].iter_mut().zip(&self.m[..n]) {
-                    *d = s / SCALE;
-                }
-                let (phi, v) = Trig::new(&m[..n], self.order).minimum();
+            if self.m.iter().all(|v| v.is_finite()) {
+                let m = self.m.map(|v| v / SCALE);
+                let (phi, v) = Trig { m, ..*self }.minimum();
                 return (phi, v * SCALE);
             }
             return (0.0, f64::NAN);
@@ -97,12 +105,9 @@ impl Trig {
             // scaled by 2^600 (exact for subnormals too; a0 does not move the
             // minimum), then evaluate J there with the given coefficients.
             const UP: f64 = 4.149515568880993e180; // 2^600
-            let n = n_coef(self.order);
-            let mut m = [0.0; MAX_COEF];
-            for (d, s) in m[1..n].iter_mut().zip(&self.m[1..n]) {
-                *d = s * UP;
-            }
-            let (phi, _) = Trig::new(&m[..n], self.order).minimum();
+            let mut m = self.m.map(|v| v * UP);
+            m[0] = 0.0;
+            let (phi, _) = Trig { m, ..*self }.minimum();
             return (phi, self.eval(phi).0);
         }
         const NBASE: usize = 16;
@@ -121,7 +126,9 @@ impl Trig {
             stack[0] = (lo, hi);
             while top > 0 {
                 top -= 1;
-                let (x0, x1) = stack[top];
+                let Some(&(x0, x1)) = stack.get(top) else {
+                    break; // top < stack.len() always (pushes are checked)
+                };
                 let h = x1 - x0;
                 let e0 = self.eval(x0);
                 let e1 = self.eval(x1);
