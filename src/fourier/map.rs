@@ -85,8 +85,11 @@ pub(crate) fn check_coef(coef: &[f64], order: usize) -> Result<()> {
 
 /// Checks that every odd harmonic k ≥ 3 is exactly zero.
 pub(crate) fn check_nullspace(coef: &[f64], order: usize) -> Result<()> {
-    for k in (3..=order).step_by(2) {
-        if coef[2 * k - 1] != 0.0 || coef[2 * k] != 0.0 {
+    // (a_k, b_k) pairs by iteration: no index can fail
+    let pairs = coef.get(1..).unwrap_or(&[]).chunks_exact(2).take(order);
+    for (i, ab) in pairs.enumerate() {
+        let k = i + 1;
+        if k >= 3 && k % 2 == 1 && ab.iter().any(|&v| v != 0.0) {
             return Err(Error::Nullspace);
         }
     }
@@ -96,18 +99,24 @@ pub(crate) fn check_nullspace(coef: &[f64], order: usize) -> Result<()> {
 /// Writes the gradient of F(ξ) with respect to the coefficients,
 /// `[1, cos ξ, sin ξ, …, cos Nξ, sin Nξ]`, into `row[..1 + 2N]`.
 pub(crate) fn phase_row(xi: f64, order: usize, row: &mut [f64]) {
-    row[0] = 1.0;
+    let Some((r0, rest)) = row.split_first_mut() else {
+        return;
+    };
+    *r0 = 1.0;
     let (s1, c1) = libm::sincos(xi);
     let (mut s, mut c) = (0.0, 1.0);
-    for k in 1..=order {
+    for (i, pair) in rest.chunks_exact_mut(2).take(order).enumerate() {
+        let k = i + 1;
         // exact angles for k ≤ 2, recurrence beyond is accurate to a few ulp
         let (sk, ck) = if k <= 2 {
             libm::sincos(k as f64 * xi)
         } else {
             (s * c1 + c * s1, c * c1 - s * s1)
         };
-        row[2 * k - 1] = ck;
-        row[2 * k] = sk;
+        if let [a, b] = pair {
+            *a = ck;
+            *b = sk;
+        }
         s = sk;
         c = ck;
     }
@@ -117,14 +126,21 @@ pub(crate) fn phase_row(xi: f64, order: usize, row: &mut [f64]) {
 /// `[1, cos φ/T_1, −sin φ/T_1, …]` (odd k ≥ 3 entries are 0), into `row[..1 + 2N]`.
 pub(crate) fn map_row(phi: f64, order: usize, row: &mut [f64]) {
     phase_row(phi, order, row);
-    for k in 1..=order {
-        let t = transfer_factor(k);
-        if t == 0.0 {
-            row[2 * k - 1] = 0.0;
-            row[2 * k] = 0.0;
-        } else {
-            row[2 * k - 1] /= t;
-            row[2 * k] = -row[2 * k] / t;
+    let pairs = row
+        .get_mut(1..)
+        .unwrap_or(&mut [])
+        .chunks_exact_mut(2)
+        .take(order);
+    for (i, pair) in pairs.enumerate() {
+        let t = transfer_factor(i + 1);
+        if let [a, b] = pair {
+            if t == 0.0 {
+                *a = 0.0;
+                *b = 0.0;
+            } else {
+                *a /= t;
+                *b = -*b / t;
+            }
         }
     }
 }
@@ -203,15 +219,25 @@ pub fn map_coefficients(coef: &[f64], order: usize, out: &mut [f64]) -> Result<(
     check_coef(coef, order)?;
     check_nullspace(coef, order)?;
     ensure_len(out.len(), coef.len())?;
-    out[0] = coef[0];
-    for k in 1..=order {
-        let t = transfer_factor(k);
-        if t == 0.0 {
-            out[2 * k - 1] = 0.0;
-            out[2 * k] = 0.0;
-        } else {
-            out[2 * k - 1] = coef[2 * k - 1] / t;
-            out[2 * k] = -coef[2 * k] / t;
+    // out and coef both 1 + 2N long (checked): iterate, no index can fail
+    let (Some((o0, out)), Some((c0, coef))) = (out.split_first_mut(), coef.split_first()) else {
+        return Err(Error::BadLength);
+    };
+    *o0 = *c0;
+    for (i, (o, c)) in out
+        .chunks_exact_mut(2)
+        .zip(coef.chunks_exact(2))
+        .enumerate()
+    {
+        let t = transfer_factor(i + 1);
+        if let ([oa, ob], [ca, cb]) = (o, c) {
+            if t == 0.0 {
+                *oa = 0.0;
+                *ob = 0.0;
+            } else {
+                *oa = ca / t;
+                *ob = -cb / t;
+            }
         }
     }
     Ok(())
