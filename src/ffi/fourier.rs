@@ -166,9 +166,14 @@ pub unsafe extern "C" fn respect_fourier_fit(
             Some(unsafe { output(chi2, 1, &[x, yy, s, c]) }?)
         };
         let fit = status(crate::fourier_fit(x, yy, s, order))?;
-        c.copy_from_slice(fit.coef());
+        // both k (k * k) long: copy by iteration (no length-mismatch panic)
+        for (d, s) in c.iter_mut().zip(fit.coef()) {
+            *d = *s;
+        }
         if let Some(v) = v {
-            v.copy_from_slice(fit.cov());
+            for (d, s) in v.iter_mut().zip(fit.cov()) {
+                *d = *s;
+            }
         }
         if let Some(q) = q {
             q[0] = fit.chi2();

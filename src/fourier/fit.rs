@@ -34,11 +34,12 @@ impl FourierFit {
     }
     /// Best-fit coefficients `[F0, C1, D1, …, CN, DN]` (length 1 + 2N).
     pub fn coef(&self) -> &[f64] {
-        &self.coef[..n_coef(self.order)]
+        // order ≤ MAX_ORDER always; the min lets the compiler drop the check
+        &self.coef[..n_coef(self.order.min(MAX_ORDER))]
     }
     /// Row-major (1 + 2N) × (1 + 2N) covariance (AᵀWA)⁻¹ of the coefficients.
     pub fn cov(&self) -> &[f64] {
-        let k = n_coef(self.order);
+        let k = n_coef(self.order.min(MAX_ORDER));
         &self.cov[..k * k]
     }
     /// χ² = Σ ((y − model)/σ)² at the best fit.
