@@ -132,15 +132,15 @@ fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], xi: &mut [f64]) {
     for (x, &t) in x.iter_mut().zip(tau) {
         *x = gamma * t;
     }
-    let m = x.len();
     let (mut poly, mut ser) = ([0.0; CHUNK], [0.0; CHUNK]);
-    crate::special::expint_low_order::chunk_parts::<2>(x, &mut poly[..m], &mut ser[..m]);
+    crate::special::expint_low_order::chunk_parts::<2>(x, &mut poly, &mut ser);
+    // XiRow zips: it runs over the chunk's lanes
     crate::simd::dispatch(XiRow {
         gamma,
         tau,
         x,
-        poly: &poly[..m],
-        ser: &ser[..m],
+        poly: &poly,
+        ser: &ser,
         xi,
     });
 }

@@ -267,14 +267,14 @@ pub fn expn_array(n: i32, xs: &[f64], out: &mut [f64]) -> crate::Result<()> {
     if neg {
         return Err(crate::Error::Domain);
     }
-    let fast = match n {
-        1 => super::expint_low_order::fill::<1>,
-        2 => super::expint_low_order::fill::<2>,
-        3 => super::expint_low_order::fill::<3>,
-        4 => super::expint_low_order::fill::<4>,
+    // direct calls (no function pointer: scripts/no-panic.sh follows them)
+    match n {
+        1 => super::expint_low_order::fill::<1>(xs, out),
+        2 => super::expint_low_order::fill::<2>(xs, out),
+        3 => super::expint_low_order::fill::<3>(xs, out),
+        4 => super::expint_low_order::fill::<4>(xs, out),
         _ => return expn_array_general(n, xs, out),
-    };
-    fast(xs, out);
+    }
     Ok(())
 }
 

@@ -264,15 +264,13 @@ pub(crate) fn finish<const N: usize>(x: f64, v: f64) -> f64 {
 /// values (vectorised).
 pub(crate) fn fill<const N: usize>(xs: &[f64], out: &mut [f64]) {
     for (x, o) in xs.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
-        let m = x.len().min(o.len());
-        let (x, o) = (&x[..m], &mut o[..m]);
-        let mut poly = [0.0f64; CHUNK];
-        let mut ser = [0.0f64; CHUNK];
-        chunk_parts::<N>(x, &mut poly[..m], &mut ser[..m]);
+        let (mut poly, mut ser) = ([0.0f64; CHUNK], [0.0f64; CHUNK]);
+        chunk_parts::<N>(x, &mut poly, &mut ser);
+        // Finish zips: it runs over min(x, o) = the chunk's lanes
         crate::simd::dispatch(Finish::<N> {
             xs: x,
-            poly: &poly[..m],
-            ser: &ser[..m],
+            poly: &poly,
+            ser: &ser,
             out: o,
         });
     }
@@ -291,33 +289,36 @@ pub(crate) const CHUNK: usize = 64;
 /// whole chunk.
 pub(crate) fn chunk_parts<const N: usize>(x: &[f64], poly: &mut [f64], ser: &mut [f64]) {
     let m = x.len().min(poly.len()).min(ser.len()).min(CHUNK);
-    let (x, poly, ser) = (&x[..m], &mut poly[..m], &mut ser[..m]);
     let (cs, cl) = crate::simd::dispatch(Count { xs: x });
-    let (cs, cl) = (cs as usize, cl as usize);
-    let prefix = cs > 0 && cl > 0 && crate::simd::dispatch(Count { xs: &x[..cs] }).0 as usize == cs;
+    let (cs, cl) = ((cs as usize).min(m), cl as usize);
+    let prefix = cs > 0
+        && cl > 0
+        && x.get(..cs)
+            .is_some_and(|p| crate::simd::dispatch(Count { xs: p }).0 as usize == cs);
     // split at multiples of 8 lanes (full AVX-512 vectors, no scalar
     // remainders; the lanes of the overlap get both forms)
-    let (s_from, s_to, t_from) = if prefix {
-        (0, cs.next_multiple_of(8).min(m), cs / 8 * 8)
+    let (s_to, t_from) = if prefix {
+        (cs.next_multiple_of(8).min(m), cs / 8 * 8)
     } else {
-        (0, m, 0)
+        (m, 0)
     };
     if cl > 0 {
-        let mut j = [0u32; CHUNK];
-        let mut u = [0.0f64; CHUNK];
-        let (j, u) = (&mut j[t_from..m], &mut u[t_from..m]);
-        crate::simd::dispatch(Prep {
-            xs: &x[t_from..],
-            j,
-            u,
-        });
-        crate::simd::table_horner(tab::<N>(), j, u, &mut poly[t_from..]);
+        let (mut j, mut u) = ([0u32; CHUNK], [0.0f64; CHUNK]);
+        let parts = (
+            x.get(t_from..m),
+            j.get_mut(t_from..m),
+            u.get_mut(t_from..m),
+            poly.get_mut(t_from..m),
+        );
+        if let (Some(xs), Some(j), Some(u), Some(p)) = parts {
+            crate::simd::dispatch(Prep { xs, j, u });
+            crate::simd::table_horner(tab::<N>(), j, u, p);
+        }
     }
     if cs > 0 {
-        crate::simd::dispatch(Series::<N> {
-            xs: &x[s_from..s_to],
-            out: &mut ser[s_from..s_to],
-        });
+        if let (Some(xs), Some(out)) = (x.get(..s_to), ser.get_mut(..s_to)) {
+            crate::simd::dispatch(Series::<N> { xs, out });
+        }
     }
 }
 
