@@ -394,9 +394,13 @@ pub fn planck_wn_2d(wn: &[f64], temp: &[f64], out: &mut [f64]) -> crate::Result<
             *o = planck_one(*o, w, dd_over(C2, t0));
         }
     }
-    // NaN needs 0/0: a numerator c₁ν̃³ that underflows (0 < ν̃ < ~1e-100);
-    // otherwise the pass over the whole output is skipped.
-    if wn.iter().fold(false, |t, &w| t | ((w > 0.0) & (w < 1e-90))) {
+    // NaN needs a numerator c₁ν̃³ that underflows (0/0 for 0 < ν̃ < ~1e-100)
+    // or T beyond the double-double range of the argument (T > 2^995: the
+    // split products overflow; found by fuzzing); otherwise the pass over the
+    // whole output is skipped.
+    let tiny_wn = wn.iter().fold(false, |a, &w| a | ((w > 0.0) & (w < 1e-90)));
+    let huge_t = temp.iter().fold(false, |a, &t| a | (t > 1e290));
+    if tiny_wn || huge_t {
         fix_nan_rows(wn, temp, out, planck_wn);
     }
     Ok(())

@@ -299,11 +299,19 @@ fn planck_arrays_reject_bad_input_untouched() {
 fn planck_2d_equals_scalar_at_tiny_and_ordinary_wavenumbers() {
     // the 2-D form skips its NaN repair pass unless some 0 < wn < 1e-90
     // (numerator underflow, 0/0): both cases give the scalar limits
-    let temp = [1.0, 300.0, 1e5];
+    // (T > 2^995, where the dd argument overflows, needs it too: found by fuzzing)
+    let temp = [1.0, 300.0, 1e5, 2.48e-130, 1e300, 1e308, f64::MAX];
     for wn in [
         vec![5e-324, 1e-300, 1e-95, 1e-80, 1.0, 1000.0],
         vec![1e-80, 1e-3, 1.0, 1000.0, 1e6],
         vec![0.0, 1e-3, 1e4],
+        vec![
+            3.4709879829733387e-29,
+            0.484375,
+            3.984375,
+            0.03125,
+            0.953125,
+        ],
     ] {
         let mut out = vec![0.0; wn.len() * temp.len()];
         respect::planck_wn_2d(&wn, &temp, &mut out).unwrap();
