@@ -84,22 +84,15 @@ def interval(n, j):
     c0_lo = float(mono_v[0] - mp.mpf(coef[0]))
     # exact evaluation of the rounded polynomial at random points
     rng = random.Random(1000 * n + j)
+    us = [mp.mpf(rng.uniform(-1.0, 1.0)) / 16 for _ in range(SAMPLES)]
+    us += [mp.mpf(-1) / 16, mp.mpf(1) / 16]
     worst = mp.mpf(0)
-    for _ in range(SAMPLES):
-        u = mp.mpf(rng.uniform(-1.0, 1.0)) / 16
-        x = scale * (centre + u)
+    for u in us:
         p = mp.mpf(0)
         for ck in reversed(coef):
             p = p * u + mp.mpf(ck)
         p += mp.mpf(c0_lo)
-        worst = max(worst, abs(p / f(n, x) - 1))
-    for u in (mp.mpf(-1) / 16, mp.mpf(1) / 16):
-        x = scale * (centre + u)
-        p = mp.mpf(0)
-        for ck in reversed(coef):
-            p = p * u + mp.mpf(ck)
-        p += mp.mpf(c0_lo)
-        worst = max(worst, abs(p / f(n, x) - 1))
+        worst = max(worst, abs(p / f(n, scale * (centre + u)) - 1))
     return coef, c0_lo, worst
 
 

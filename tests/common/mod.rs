@@ -53,9 +53,15 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 /// `RESPECT_REQUIRE_PYRATBAY=1` (set by `.ci/run`) its absence is a failure,
 /// so the live parity tests cannot silently skip in CI.
 pub fn pyratbay_python() -> Option<String> {
+    python_with("pyratbay, numpy")
+}
+
+/// `$RESPECT_PYTHON` (default `python3`) if it can `import <modules>`; else
+/// `None` with a notice, or a panic under `RESPECT_REQUIRE_PYRATBAY=1`.
+pub fn python_with(modules: &str) -> Option<String> {
     let py = std::env::var("RESPECT_PYTHON").unwrap_or_else(|_| "python3".into());
     let ok = Command::new(&py)
-        .args(["-c", "import pyratbay, numpy; print(pyratbay.__version__)"])
+        .args(["-c", &format!("import {modules}")])
         .output()
         .map(|o| o.status.success())
         .unwrap_or(false);
@@ -63,11 +69,11 @@ pub fn pyratbay_python() -> Option<String> {
         return Some(py);
     }
     if std::env::var("RESPECT_REQUIRE_PYRATBAY").as_deref() == Ok("1") {
-        panic!("RESPECT_REQUIRE_PYRATBAY=1 but `{py}` cannot import pyratbay");
+        panic!("RESPECT_REQUIRE_PYRATBAY=1 but `{py}` cannot import {modules}");
     }
     eprintln!(
-        "NOTICE: `{py}` cannot import pyratbay; live Pyrat Bay parity skipped \
-         (set RESPECT_PYTHON to a Python with pyratbay==2.1.2, as .ci/run does)"
+        "NOTICE: `{py}` cannot import {modules}; this live reference test is skipped \
+         (set RESPECT_PYTHON to a Python with pyratbay==2.1.2, numpy and mpmath, as .ci/run does)"
     );
     None
 }

@@ -16,23 +16,6 @@ fn uniform(rng: &mut Xoshiro256PlusPlus, a: f64, b: f64) -> f64 {
     a + (b - a) * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
 }
 
-fn python_with_mpmath() -> Option<String> {
-    let py = std::env::var("RESPECT_PYTHON").unwrap_or_else(|_| "python3".into());
-    let ok = std::process::Command::new(&py)
-        .args(["-c", "import mpmath"])
-        .output()
-        .map(|o| o.status.success())
-        .unwrap_or(false);
-    if ok {
-        return Some(py);
-    }
-    if std::env::var("RESPECT_REQUIRE_PYRATBAY").as_deref() == Ok("1") {
-        panic!("RESPECT_REQUIRE_PYRATBAY=1 but `{py}` cannot import mpmath");
-    }
-    eprintln!("NOTICE: `{py}` cannot import mpmath; dense E_n check skipped");
-    None
-}
-
 fn points(rng: &mut Xoshiro256PlusPlus) -> Vec<f64> {
     let mut xs = Vec::new();
     let (lo, hi) = (1e-300f64.ln(), 745f64.ln());
@@ -62,7 +45,7 @@ fn points(rng: &mut Xoshiro256PlusPlus) -> Vec<f64> {
 
 #[test]
 fn expn_n1234_dense_against_live_mpmath() {
-    let Some(py) = python_with_mpmath() else {
+    let Some(py) = super::common::python_with("mpmath") else {
         return;
     };
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(20261216);
