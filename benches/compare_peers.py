@@ -180,9 +180,15 @@ assert lib.respect_tp_guillot(p(P), 61, p(GUILLOT), None, p(tg)) == 0
 g_err = np.max(np.abs(tg / guillot(GUILLOT) - 1))
 
 
+# pointers made once: the ctypes conversion (~1 us each) would dominate a
+# 1 us kernel; what remains is the ctypes call itself (~0.3-0.5 us)
+_pP, _pG, _pT = p(P), p(GUILLOT), p(tg)
+
+
 def guillot_rs():
+    f = lib.respect_tp_guillot
     for _ in range(1000):
-        lib.respect_tp_guillot(p(P), 61, p(GUILLOT), None, p(tg))
+        f(_pP, 61, _pG, None, _pT)
 
 
 def guillot_pb():
