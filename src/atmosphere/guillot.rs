@@ -122,25 +122,24 @@ fn xi_deriv(gamma: f64, tau: f64, x: f64, e1: f64, e2: f64) -> (f64, f64, f64) {
 }
 
 /// Layers per chunk of the profile (stack buffers of 64 values).
-use crate::special::expint_low_order::CHUNK;
+use crate::special::expint_low_order::{Parts, CHUNK};
 
 /// ξ of one stream over a chunk (≤ `CHUNK` layers): x = γτ, the two forms
 /// of E2 (`expint_low_order::chunk_parts`), then per layer (vectorised) one
 /// e^(−x) serving both E2 = e^(−x) P(u) and ξ; the same bits as
 /// [`crate::expn`] and [`exp_pair`] (the scalar form of the Jacobian).
-fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], xi: &mut [f64]) {
+fn xi_chunk(gamma: f64, tau: &[f64], x: &mut [f64], parts: &mut Parts, xi: &mut [f64]) {
     for (x, &t) in x.iter_mut().zip(tau) {
         *x = gamma * t;
     }
-    let (mut poly, mut ser) = ([0.0; CHUNK], [0.0; CHUNK]);
-    crate::special::expint_low_order::chunk_parts::<2>(x, &mut poly, &mut ser);
+    crate::special::expint_low_order::chunk_parts::<2>(x, parts);
     // XiRow zips: it runs over the chunk's lanes
     crate::simd::dispatch(XiRow {
         gamma,
         tau,
         x,
-        poly: &poly,
-        ser: &ser,
+        poly: &parts.poly,
+        ser: &parts.ser,
         xi,
     });
 }
@@ -259,36 +258,41 @@ pub fn tp_guillot(
     // evaluating it, since its ξ is finite.
     let use1 = q.alpha < 1.0;
     let use2 = q.alpha != 0.0 && !(g2 == g1 && use1);
+    // buffers made once, reused by every chunk (lanes past the chunk's end
+    // keep finite values of the previous one: computed, never used)
+    let mut tau_b = [0.0; CHUNK];
+    let mut x = [0.0; CHUNK];
+    let (mut xi1, mut xi2) = ([0.0; CHUNK], [0.0; CHUNK]);
+    let mut t_b = [0.0; CHUNK];
+    let mut parts = Parts::new();
     for (c, (temp, p)) in temp
         .chunks_mut(CHUNK)
         .zip(pressure.chunks(CHUNK))
         .enumerate()
     {
         let m = temp.len().min(p.len());
-        let mut tau_b = [0.0; CHUNK];
-        let mut x = [0.0; CHUNK];
-        let (mut xi1, mut xi2) = ([0.0; CHUNK], [0.0; CHUNK]);
-        for (i, (t, &p)) in tau_b[..m].iter_mut().zip(p).enumerate() {
+        for (i, (t, &p)) in tau_b.iter_mut().zip(p).enumerate() {
             *t = tau(q.kappa, p, gravity, c * CHUNK + i);
         }
-        // ξ over whole vectors of 8 layers (padding τ = 0: finite ξ, unused)
+        // whole vectors of 8 layers (no scalar remainders)
         let m8 = m.next_multiple_of(8).min(CHUNK);
         let x = &mut x[..m8];
         if use1 {
-            xi_chunk(g1, &tau_b[..m8], x, &mut xi1[..m8]);
+            xi_chunk(g1, &tau_b[..m8], x, &mut parts, &mut xi1[..m8]);
         }
         if use2 {
-            xi_chunk(g2, &tau_b[..m8], x, &mut xi2[..m8]);
+            xi_chunk(g2, &tau_b[..m8], x, &mut parts, &mut xi2[..m8]);
         } else if q.alpha != 0.0 {
             xi2 = xi1;
         }
         crate::simd::dispatch(TRow {
             q: &q,
-            tau: &tau_b[..m],
-            xi1: &xi1[..m],
-            xi2: &xi2[..m],
-            temp,
+            tau: &tau_b[..m8],
+            xi1: &xi1[..m8],
+            xi2: &xi2[..m8],
+            temp: &mut t_b[..m8],
         });
+        temp.copy_from_slice(&t_b[..m]);
     }
     Ok(())
 }

@@ -263,32 +263,56 @@ pub(crate) fn finish<const N: usize>(x: f64, v: f64) -> f64 {
 /// Chunks of [`CHUNK`]: [`chunk_parts`], then the selection and the special
 /// values (vectorised).
 pub(crate) fn fill<const N: usize>(xs: &[f64], out: &mut [f64]) {
+    let mut parts = Parts::new();
     for (x, o) in xs.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
-        let (mut poly, mut ser) = ([0.0f64; CHUNK], [0.0f64; CHUNK]);
-        chunk_parts::<N>(x, &mut poly, &mut ser);
+        chunk_parts::<N>(x, &mut parts);
         // Finish zips: it runs over min(x, o) = the chunk's lanes
         crate::simd::dispatch(Finish::<N> {
             xs: x,
-            poly: &poly,
-            ser: &ser,
+            poly: &parts.poly,
+            ser: &parts.ser,
             out: o,
         });
+    }
+}
+
+/// The two forms of a chunk ([`chunk_parts`]) and its scratch; made once
+/// per call and reused by every chunk (stack, 1.75 KiB).
+pub(crate) struct Parts {
+    /// The table polynomial P(u) of the lanes with 1/4 ≤ x < 746.
+    pub(crate) poly: [f64; CHUNK],
+    /// The series form of the lanes with 0 < x < 1/4.
+    pub(crate) ser: [f64; CHUNK],
+    j: [u32; CHUNK],
+    u: [f64; CHUNK],
+}
+
+impl Parts {
+    pub(crate) const fn new() -> Self {
+        Parts {
+            poly: [0.0; CHUNK],
+            ser: [0.0; CHUNK],
+            j: [0; CHUNK],
+            u: [0.0; CHUNK],
+        }
     }
 }
 
 /// Lanes per chunk of [`fill`] (stack buffers of 64 values).
 pub(crate) const CHUNK: usize = 64;
 
-/// The two forms for one chunk (`x.len() ≤ CHUNK`, `poly` and `ser` as long):
-/// `poly[i]` = the table polynomial P(u) of every lane with 1/4 ≤ x < 746
-/// (row and u vectorised, the polynomials by `simd::table_horner` with
-/// explicit gathers), `ser[i]` = the series form of every lane with
-/// 0 < x < 1/4; other entries are left or hold finite values of no use.
+/// The two forms for one chunk (`x.len() ≤ CHUNK`):
+/// `parts.poly[i]` = the table polynomial P(u) of every lane with
+/// 1/4 ≤ x < 746 (row and u vectorised, the polynomials by
+/// `simd::table_horner` with explicit gathers), `parts.ser[i]` = the series
+/// form of every lane with 0 < x < 1/4; other entries are left as they were
+/// (finite values of no use).
 /// When the series lanes are a prefix (a profile, x increasing) each form
 /// runs only over its own lanes (split at a multiple of 8), else over the
 /// whole chunk.
-pub(crate) fn chunk_parts<const N: usize>(x: &[f64], poly: &mut [f64], ser: &mut [f64]) {
-    let m = x.len().min(poly.len()).min(ser.len()).min(CHUNK);
+pub(crate) fn chunk_parts<const N: usize>(x: &[f64], parts: &mut Parts) {
+    let Parts { poly, ser, j, u } = parts;
+    let m = x.len().min(CHUNK);
     let (cs, cl) = crate::simd::dispatch(Count { xs: x });
     let (cs, cl) = ((cs as usize).min(m), cl as usize);
     let prefix = cs > 0
@@ -303,7 +327,6 @@ pub(crate) fn chunk_parts<const N: usize>(x: &[f64], poly: &mut [f64], ser: &mut
         (m, 0)
     };
     if cl > 0 {
-        let (mut j, mut u) = ([0u32; CHUNK], [0.0f64; CHUNK]);
         let parts = (
             x.get(t_from..m),
             j.get_mut(t_from..m),
