@@ -385,8 +385,12 @@ pub fn planck_wn_2d(wn: &[f64], temp: &[f64], out: &mut [f64]) -> crate::Result<
     }
     let wn_min = wn.iter().fold(f64::INFINITY, |a, &b| a.min(b));
     let wn_max = wn.iter().fold(0.0f64, |a, &b| a.max(b));
+    let sorted = wn
+        .iter()
+        .zip(wn.iter().skip(1))
+        .fold(true, |s, (a, b)| s & (a <= b));
     for (row, &t) in rest.chunks_exact_mut(nw).zip(temp.iter().skip(1)) {
-        planck_row(wn, first, t, row, wn_min, wn_max);
+        planck_row(wn, first, t, row, (wn_min, wn_max, sorted));
     }
     if let Some(&t0) = temp.first() {
         // in place: each element reads its own numerator before writing
@@ -456,7 +460,8 @@ fn planck_one(num: f64, w: f64, c: Dd) -> f64 {
 /// One layer; `wn_min`/`wn_max` bound the grid, so that when every x is in
 /// (0, 700) the loop is branch-free (same arithmetic as the scalar path).
 /// The row runs at the active SIMD level (`crate::simd`).
-fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64], wn_min: f64, wn_max: f64) {
+fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64], bounds: (f64, f64, bool)) {
+    let (wn_min, wn_max, sorted) = bounds;
     crate::simd::dispatch(PlanckRow {
         wn,
         num,
@@ -464,7 +469,27 @@ fn planck_row(wn: &[f64], num: &[f64], t: f64, row: &mut [f64], wn_min: f64, wn_
         row,
         wn_min,
         wn_max,
+        sorted,
     });
+}
+
+/// The row loop of the short form (every x ≥ 0.7).
+#[inline(always)]
+fn row_fast<const FMA: bool>(wn: &[f64], num: &[f64], c: Dd, row: &mut [f64]) {
+    for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+        let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
+        *o = n / crate::special::exp::expm1_pos_dd(p, e + c.lo * w);
+    }
+}
+
+/// The row loop of the compensated form (every 0 < x < 0.7).
+#[inline(always)]
+fn row_small<const FMA: bool>(wn: &[f64], num: &[f64], c: Dd, row: &mut [f64]) {
+    for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
+        // dd_times(c, w)
+        let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
+        *o = n / expm1_dd(p, e + c.lo * w);
+    }
 }
 
 /// The arguments of [`planck_row`] as a dispatched kernel.
@@ -475,6 +500,8 @@ struct PlanckRow<'a> {
     row: &'a mut [f64],
     wn_min: f64,
     wn_max: f64,
+    /// `wn` non-decreasing: a row crossing x = 0.7 splits there.
+    sorted: bool,
 }
 
 impl crate::simd::Kernel for PlanckRow<'_> {
@@ -490,20 +517,23 @@ impl crate::simd::Kernel for PlanckRow<'_> {
             row,
             wn_min,
             wn_max,
+            sorted,
         } = self;
         let c = dd_over(C2, t);
         if c.hi * wn_min >= X_FAST && c.hi * wn_max < 700.0 {
             // every x in [0.7, 700): the short expm1
-            for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
-                let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
-                *o = n / crate::special::exp::expm1_pos_dd(p, e + c.lo * w);
-            }
+            row_fast::<FMA>(wn, num, c, row);
         } else if wn_min > 0.0 && c.hi * wn_max < X_FAST {
-            for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {
-                // dd_times(c, w)
-                let (p, e) = crate::simd::two_prod::<FMA>(c.hi, w);
-                *o = n / expm1_dd(p, e + c.lo * w);
-            }
+            row_small::<FMA>(wn, num, c, row);
+        } else if sorted && wn_min > 0.0 && c.hi * wn_max < 700.0 {
+            // x increasing along the row: each form on its side of 0.7
+            // (the same test p = c.hi · w ≥ 0.7 as the scalar path)
+            let k = wn.partition_point(|&w| c.hi * w < X_FAST);
+            let (wa, wb) = wn.split_at(k.min(wn.len()));
+            let (na, nb) = num.split_at(k.min(num.len()));
+            let (ra, rb) = row.split_at_mut(k.min(row.len()));
+            row_small::<FMA>(wa, na, c, ra);
+            row_fast::<FMA>(wb, nb, c, rb);
         } else if wn_min > 0.0 && c.hi * wn_max < 700.0 {
             // both forms, selected per element (branch-free)
             for ((o, &w), &n) in row.iter_mut().zip(wn).zip(num) {

@@ -328,3 +328,28 @@ fn planck_2d_equals_scalar_at_tiny_and_ordinary_wavenumbers() {
         }
     }
 }
+
+#[test]
+fn planck_2d_rows_crossing_the_form_switch_equal_scalar() {
+    // x = c2 wn / T crosses 0.7 inside the rows: a sorted grid splits each
+    // row there, an unsorted one selects per element; both give the scalar
+    // bits at every SIMD level
+    let temp = [300.0, 1000.0, 3000.0];
+    let sorted: Vec<f64> = (0..500).map(|i| 10.0 + 20.0 * i as f64).collect();
+    let mut shuffled = sorted.clone();
+    shuffled.reverse();
+    shuffled.swap(3, 400);
+    for wn in [&sorted, &shuffled] {
+        for level in respect::simd::available() {
+            let mut out = vec![0.0; wn.len() * temp.len()];
+            respect::simd::with_level(*level, || respect::planck_wn_2d(wn, &temp, &mut out))
+                .unwrap();
+            for (l, &t) in temp.iter().enumerate() {
+                for (w, &v) in wn.iter().enumerate() {
+                    let (got, want) = (out[l * wn.len() + w], respect::planck_wn(v, t));
+                    assert_eq!(got.to_bits(), want.to_bits(), "wn {v}, T {t} at {level:?}");
+                }
+            }
+        }
+    }
+}
