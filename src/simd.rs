@@ -335,7 +335,6 @@ pub(crate) fn row_horner(row: &[f64; ROW], u: f64) -> f64 {
     row[0] + (row[12] + p * u)
 }
 
-#[cfg_attr(all(feature = "std", target_arch = "x86_64"), allow(dead_code))]
 fn table_horner_scalar(tab: &[[f64; ROW]; 128], j: &[u32], u: &[f64], out: &mut [f64]) {
     for ((o, &ji), &ui) in out.iter_mut().zip(j).zip(u) {
         *o = row_horner(&tab[(ji & 127) as usize], ui);
