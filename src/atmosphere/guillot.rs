@@ -10,10 +10,14 @@
 //! τ = κ' p_barye / g (p_barye = 10⁶ p_bar, g in cm s⁻², default 1),
 //! `T⁴ = ¾ [T_int⁴ (⅔ + τ) + T_irr⁴ ((1 − α) ξ(γ1, τ) + α ξ(γ2, τ))]`,
 //! `ξ(γ, τ) = ⅔ [1 + (1/γ)(1 + (γτ/2 − 1) e^(−γτ)) + γ (1 − τ²/2) E2(γτ)]`.
-//! `1 + (x/2 − 1) e^(−x)` is evaluated as `−expm1(−x) + (x/2) e^(−x)` (no
+//! `1 + (x/2 − 1) e^(−x)` is evaluated as `(1 − e^(−x)) + (x/2) e^(−x)` with
+//! 1 − e^(−x) from the same reduction as e^(−x) (`special::exp`, no
 //! cancellation for small γτ; Pyrat Bay's literal form loses up to
-//! ~1e-16/(γ x) there). E2 and E1 come from [`crate::expn`]; E2 is skipped
-//! where its term is provably below 2^-60 of ξ (E2(x) < e^(−x)/x).
+//! ~1e-16/(γ x) there). The profile runs in chunks of 64 layers, vectorised:
+//! E2 of each stream through the fast kernel of `special::expint_low_order`
+//! (its table form E2 = e^(−x) P shares e^(−x) with ξ), then ξ and T; the
+//! Jacobian uses the same arithmetic per layer (its profile is the profile,
+//! bit for bit), with E1 too. 10^θ by `pow10` (≤ 2 ulp).
 //!
 //! Jacobian: analytic, `dT/dθ = T/(4S) dS/dθ` with `S = T⁴/¾`,
 //! `dξ/dτ = ⅔ [e^(−x)(3/2 − x/2) − γ τ E2(x) − γ²(1 − τ²/2) E1(x)]`,
@@ -121,7 +125,7 @@ fn xi_deriv(gamma: f64, tau: f64, x: f64, e1: f64, e2: f64) -> (f64, f64, f64) {
     (xi, tau_dtau, gam_dgam)
 }
 
-/// Layers per chunk of the profile (stack buffers of 64 values).
+// Layers per chunk of the profile, and the E_n scratch reused by the chunks.
 use crate::special::expint_low_order::{Parts, CHUNK};
 
 /// ξ of one stream over a chunk (≤ `CHUNK` layers): x = γτ, the two forms
