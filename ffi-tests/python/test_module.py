@@ -48,6 +48,13 @@ class TestModule(unittest.TestCase):
             respect.planck_wn_2d([math.nan], [1000.0])
         with self.assertRaises(respect.BadLengthError):
             respect.expn_array(2, [])
+        with self.assertRaises(respect.NonFiniteError):
+            respect.expn_array(2, [1.0, math.nan])
+        with self.assertRaises(respect.DomainError):
+            respect.expn_array(2, [1.0, -1.0])
+        with self.assertRaises(respect.DomainError):
+            respect.expn_array(-1, [1.0])
+        self.assertEqual(list(respect.expn_array(2, [0.0, math.inf])), [1.0, 0.0])
 
     def test_ctypes_out_written_in_place(self):
         out = (ctypes.c_double * 3)()

@@ -325,7 +325,9 @@ def expn(n, x):
 
 
 def expn_array(n, x, out=None):
-    """E_n over an array x."""
+    """E_n over an array x (the values of ``expn``). Raises NonFiniteError
+    for a NaN x and DomainError for n < 0 or an x < 0; E_n(0) and
+    E_n(+inf) = 0 are values."""
     xb = _inp(x, "x")
     ob = _out(out, (xb.n,))
     _check(api.expn_array(n, xb.ptr, xb.n, ob.ptr))
