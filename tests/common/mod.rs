@@ -130,17 +130,29 @@ pub fn rel(a: f64, b: f64) -> f64 {
     }
 }
 
-/// Distance in units in the last place between two finite doubles of the
-/// same sign, measured at `want`'s magnitude: |got − want| / ulp(want).
-pub fn ulps(got: f64, want: f64) -> f64 {
-    if got == want {
+/// Error of `got` in ulps of the exact value hi + lo (a double-double
+/// reference, e.g. from the mpmath tables); for a subnormal or zero exact
+/// value in units of the smallest subnormal, 2^-1074.
+pub fn ulp_err(got: f64, hi: f64, lo: f64) -> f64 {
+    if got == hi && lo == 0.0 {
         return 0.0;
     }
-    let ulp = if want == 0.0 || !want.is_normal() {
-        f64::from_bits(1) // smallest subnormal
+    let ulp = if hi.is_normal() {
+        // 2^(e − 52) built from bits (powi underflows for small e)
+        let e = ((hi.abs().to_bits() >> 52) as i64) - 1023 - 52;
+        if e >= -1022 {
+            f64::from_bits(((e + 1023) as u64) << 52)
+        } else {
+            f64::from_bits(1u64 << (e + 1074))
+        }
     } else {
-        let e = want.abs().log2().floor() as i32;
-        2f64.powi(e - 52).max(f64::from_bits(1))
+        f64::from_bits(1)
     };
-    (got - want).abs() / ulp
+    // (got − hi) is exact when got is within a few ulps of hi.
+    ((got - hi) - lo).abs() / ulp
+}
+
+/// A double from its bits written in hexadecimal (the tables' format).
+pub fn hex(s: &str) -> f64 {
+    f64::from_bits(u64::from_str_radix(s, 16).unwrap())
 }

@@ -7,28 +7,7 @@ use respect::{
     planck_wl, planck_wl_2d, planck_wn, planck_wn_2d, planck_wn_dt, planck_wn_dt_2d, Error,
 };
 
-fn hex(s: &str) -> f64 {
-    f64::from_bits(u64::from_str_radix(s, 16).unwrap())
-}
-
-/// Error in ulps of hi + lo (in units of 2^-1074 for a subnormal/zero value).
-fn ulp_err(got: f64, hi: f64, lo: f64) -> f64 {
-    if got == hi && lo == 0.0 {
-        return 0.0;
-    }
-    let ulp = if hi.is_normal() {
-        // 2^(e − 52) built from bits (powi underflows for small e)
-        let e = ((hi.abs().to_bits() >> 52) as i64) - 1023 - 52;
-        if e >= -1022 {
-            f64::from_bits(((e + 1023) as u64) << 52)
-        } else {
-            f64::from_bits(1u64 << (e + 1074))
-        }
-    } else {
-        f64::from_bits(1)
-    };
-    ((got - hi) - lo).abs() / ulp
-}
+use super::common::{hex, ulp_err};
 
 fn rows(text: &str) -> Vec<Vec<String>> {
     text.lines()

@@ -4,6 +4,9 @@
 //! results must be bit-identical. Inputs: odd sizes (not multiples of the
 //! vector width or of the 64-wide blocks), itop > 0, per-wavenumber ideep,
 //! thin and thick layers (both LINEAR branches), seeded.
+#[path = "../common/mod.rs"]
+mod common;
+use common::ulp_err;
 use respect::simd::{available, with_level, SimdLevel};
 use respect::{flux, intensity, optical_depth, optical_depth_pressure, Angles, Column, RtScheme};
 
@@ -154,24 +157,6 @@ fn planck_wn_2d_identical_and_equal_to_scalar() {
         }
         bits(&out)
     });
-}
-
-/// Error of `got` in ulps of the exact value hi + lo (tests/special's measure).
-fn ulp_err(got: f64, hi: f64, lo: f64) -> f64 {
-    if got == hi && lo == 0.0 {
-        return 0.0;
-    }
-    let ulp = if hi.is_normal() {
-        let e = ((hi.abs().to_bits() >> 52) as i64) - 1023 - 52;
-        if e >= -1022 {
-            f64::from_bits(((e + 1023) as u64) << 52)
-        } else {
-            f64::from_bits(1u64 << (e + 1074))
-        }
-    } else {
-        f64::from_bits(1)
-    };
-    ((got - hi) - lo).abs() / ulp
 }
 
 #[test]

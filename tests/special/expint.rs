@@ -2,32 +2,8 @@
 //! the recurrence identity and the special cases.
 //! `cargo test --test special -- --nocapture` prints max/median ulp per range.
 
+use super::common::{hex, ulp_err};
 use respect::{expn, expn_array};
-
-/// Error of `got` in ulps of the exact value hi + lo (for a subnormal or
-/// zero exact value: in units of the smallest subnormal, 2^-1074).
-pub fn ulp_err(got: f64, hi: f64, lo: f64) -> f64 {
-    if got == hi && lo == 0.0 {
-        return 0.0;
-    }
-    let ulp = if hi.is_normal() {
-        // 2^(e − 52) built from bits (powi underflows for small e)
-        let e = ((hi.abs().to_bits() >> 52) as i64) - 1023 - 52;
-        if e >= -1022 {
-            f64::from_bits(((e + 1023) as u64) << 52)
-        } else {
-            f64::from_bits(1u64 << (e + 1074))
-        }
-    } else {
-        f64::from_bits(1)
-    };
-    // (got − hi) is exact when got is within a few ulps of hi.
-    ((got - hi) - lo).abs() / ulp
-}
-
-pub fn hex(s: &str) -> f64 {
-    f64::from_bits(u64::from_str_radix(s, 16).unwrap())
-}
 
 struct Row {
     layer: char,

@@ -6,7 +6,7 @@
 //! (`RESPECT_PYTHON`, as for the Pyrat Bay tests); skipped with a notice
 //! otherwise, a failure under `RESPECT_REQUIRE_PYRATBAY=1` (CI).
 
-use super::expint::{hex, ulp_err};
+use super::common::{hex, ulp_err};
 use rand_core::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use respect::{expn, expn_array};
