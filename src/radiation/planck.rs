@@ -152,23 +152,30 @@ fn expm1_any(x_hi: f64, x_lo: f64) -> f64 {
 }
 
 /// num / expm1(x) for x = x_hi + x_lo ≥ 0 and a finite num ≥ 0 (the Planck
-/// quotient); returns also expm1(x) (+∞ on the Wien path).
+/// quotient).
 #[inline(always)]
 fn planck_quot(num: f64, x_hi: f64, x_lo: f64) -> f64 {
     if x_hi < 700.0 {
         num / expm1_any(x_hi, x_lo)
     } else if x_hi < X_ZERO {
-        let (m, j) = exp_neg_split(x_hi, x_lo);
-        // keep m·num normal before the final power of two
-        let (num, j) = if num > 1e300 {
-            (num * 5.421_010_862_427_522e-20, j - 64)
-        } else {
-            (num, j)
-        };
-        libm::scalbn(num * m, -j)
+        wien(num, x_hi, x_lo, 1.0)
     } else {
         0.0
     }
+}
+
+/// (num · e^(−x)) · factor for 700 ≤ x = x_hi + x_lo < `X_ZERO` (the Wien
+/// limit, where eˣ − 1 = eˣ), the power of two of e^(−x) applied last.
+#[inline]
+fn wien(num: f64, x_hi: f64, x_lo: f64, factor: f64) -> f64 {
+    let (m, j) = exp_neg_split(x_hi, x_lo);
+    // keep m·num normal before the final power of two
+    let (num, j) = if num > 1e300 {
+        (num * 5.421_010_862_427_522e-20, j - 64)
+    } else {
+        (num, j)
+    };
+    libm::scalbn((num * m) * factor, -j)
 }
 
 /// Planck intensity per unit wavenumber, B(ν̃, T) = 2 h c² ν̃³ / (exp(h c ν̃ / k T) − 1),
@@ -264,13 +271,7 @@ fn dt_quot(num: f64, x_hi: f64, x_lo: f64, temp: f64) -> f64 {
         let f = -expm1_dd(-x_hi, -x_lo);
         (num / e) * (xt / f)
     } else if x_hi < X_ZERO {
-        let (m, j) = exp_neg_split(x_hi, x_lo);
-        let (num, j) = if num > 1e300 {
-            (num * 5.421_010_862_427_522e-20, j - 64)
-        } else {
-            (num, j)
-        };
-        libm::scalbn((num * m) * xt, -j)
+        wien(num, x_hi, x_lo, xt)
     } else {
         0.0
     }
