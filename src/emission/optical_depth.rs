@@ -22,12 +22,16 @@ use crate::Result;
 /// Barye per bar.
 const BARYE_PER_BAR: f64 = 1.0e6;
 
+/// The checks both forms share, in this order: sizes, `ideep`, `tau_max`,
+/// `itop`, then the opacity (`src_len`) and `tau` lengths.
 fn check_common(
     nlayers: usize,
     nwave: usize,
     itop: usize,
     tau_max: f64,
     ideep: &[i32],
+    src_len: usize,
+    tau_len: usize,
 ) -> Result<()> {
     if nwave == 0 || nlayers == 0 {
         return Err(Error::BadLength);
@@ -42,7 +46,8 @@ fn check_common(
     if itop >= nlayers || tau_max < 0.0 {
         return Err(Error::Domain);
     }
-    Ok(())
+    ensure_len(src_len, nlayers.checked_mul(nwave).ok_or(Error::BadLength)?)?;
+    ensure_len(tau_len, src_len)
 }
 
 /// One pass over an opacity array: `NonFinite` before `Domain` (negative).
@@ -183,12 +188,15 @@ pub fn optical_depth(
     ideep: &mut [i32],
 ) -> Result<()> {
     let nlayers = altitude.len();
-    check_common(nlayers, nwave, itop, tau_max, ideep)?;
-    ensure_len(
+    check_common(
+        nlayers,
+        nwave,
+        itop,
+        tau_max,
+        ideep,
         extinction.len(),
-        nlayers.checked_mul(nwave).ok_or(Error::BadLength)?,
+        tau.len(),
     )?;
-    ensure_len(tau.len(), extinction.len())?;
     ensure_finite(altitude)?;
     check_values(extinction)?;
     if altitude.windows(2).any(|w| w[1] >= w[0]) {
@@ -233,12 +241,7 @@ pub fn optical_depth_pressure(
     ideep: &mut [i32],
 ) -> Result<()> {
     let nlayers = pressure.len();
-    check_common(nlayers, nwave, itop, tau_max, ideep)?;
-    ensure_len(
-        kappa.len(),
-        nlayers.checked_mul(nwave).ok_or(Error::BadLength)?,
-    )?;
-    ensure_len(tau.len(), kappa.len())?;
+    check_common(nlayers, nwave, itop, tau_max, ideep, kappa.len(), tau.len())?;
     if gravity.len() != 1 && gravity.len() != nlayers {
         return Err(Error::BadLength);
     }
