@@ -38,6 +38,25 @@ pub trait SliceIntensity {
     fn intensity(&self, slice: usize, mu: &[f64], out: &mut [f64]) -> Result<()>;
 }
 
+/// What both node forms check first, in this order: the grid and slices
+/// (cells per slice), the nodes (their barycentric weights), the phases.
+fn node_setup(
+    grid: &DiskGrid,
+    nslice: usize,
+    nodes: &[f64],
+    phase: &[f64],
+) -> Result<(usize, [f64; DISK_MAX_NODES])> {
+    let per = grid.cells_per_slice(nslice)?;
+    let bary = barycentric(nodes)?;
+    check_phases(phase)?;
+    Ok((per, bary))
+}
+
+/// The product of `sizes`, `None` on overflow (no buffer is that long).
+fn product(sizes: &[usize]) -> Option<usize> {
+    sizes.iter().try_fold(1usize, |p, &n| p.checked_mul(n))
+}
+
 fn check_phases(phase: &[f64]) -> Result<()> {
     if phase.is_empty() {
         return Err(Error::BadLength);
@@ -232,11 +251,9 @@ pub fn disk_weights(
     phase: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let per = grid.cells_per_slice(nslice)?;
-    let bary = barycentric(nodes)?;
-    check_phases(phase)?;
+    let (per, bary) = node_setup(grid, nslice, nodes, phase)?;
     let nnode = nodes.len();
-    if out.len() != phase.len() * nslice * nnode {
+    if Some(out.len()) != product(&[phase.len(), nslice, nnode]) {
         return Err(Error::BadLength);
     }
     for (&p, wp) in phase.iter().zip(out.chunks_exact_mut(nslice * nnode)) {
@@ -272,11 +289,12 @@ pub fn disk_flux_nodes(
     phase: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let per = grid.cells_per_slice(nslice)?;
-    let bary = barycentric(nodes)?;
-    check_phases(phase)?;
+    let (per, bary) = node_setup(grid, nslice, nodes, phase)?;
     let nnode = nodes.len();
-    if nwave == 0 || inodes.len() != nslice * nnode * nwave || out.len() != phase.len() * nwave {
+    if nwave == 0
+        || Some(inodes.len()) != product(&[nslice, nnode, nwave])
+        || Some(out.len()) != product(&[phase.len(), nwave])
+    {
         return Err(Error::BadLength);
     }
     crate::error::ensure_finite(inodes)?;

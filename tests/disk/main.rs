@@ -360,3 +360,30 @@ fn column_slices_refuse_bad_columns() {
     bad[4] = -1.0;
     assert!(ColumnSlices::new(&bad, &b, None, 2, 1, 0, lin).is_err());
 }
+
+#[test]
+fn node_forms_reject_size_products_that_overflow() {
+    // nslice · nnode · nwave and nphase · nslice · nnode are checked products:
+    // an overflowing size is BadLength (it used to overflow: a panic in debug
+    // builds, a wrapped length in release)
+    let grid = respect::DiskGrid::new(4, 8).unwrap();
+    let nodes = [0.2, 0.8];
+    let inodes = [1.0; 8];
+    let mut out = [7.0; 4];
+    let huge = usize::MAX / 2 + 1;
+    assert_eq!(
+        respect::disk_flux_nodes(&grid, 2, &nodes, &inodes, huge, &[0.5], &mut out),
+        Err(respect::Error::BadLength)
+    );
+    assert_eq!(out, [7.0; 4]);
+    let phase = vec![0.5; 3];
+    let mut w = [7.0; 12];
+    assert_eq!(
+        respect::disk_weights(&grid, 2, &nodes, &phase, &mut w),
+        Ok(())
+    );
+    assert_eq!(
+        respect::disk_weights(&grid, 2, &nodes, &phase, &mut w[..11]),
+        Err(respect::Error::BadLength)
+    );
+}
