@@ -34,10 +34,7 @@ pub unsafe extern "C" fn respect_tp_guillot(
         let theta = unsafe { params6(params) }?;
         let g = unsafe { optional(gravity, nlayers) }?;
         let pin = unsafe { input(params, GUILLOT_NPARAMS) }?;
-        let mut ins: [&[f64]; 3] = [p, pin, &[]];
-        if let Some(g) = g {
-            ins[2] = g;
-        }
+        let ins: [&[f64]; 3] = [p, pin, g.unwrap_or(&[])];
         let out = unsafe { output(temp_out, nlayers, &ins) }?;
         at_least(nlayers, 1)?;
         status(crate::tp_guillot(p, &theta, g, out))
