@@ -339,12 +339,17 @@ def planck_wn(wn, temp):
     return api.planck_wn(wn, temp)
 
 
+def _grid2d(f, spectral, name, temp, out):
+    """f(spectral, nwave, temp, nlayers, out) on a [nlayers][nwave] grid."""
+    w, t = _inp(spectral, name), _inp(temp, "temp")
+    ob = _out(out, (t.n, w.n))
+    _check(f(w.ptr, w.n, t.ptr, t.n, ob.ptr))
+    return _result(ob)
+
+
 def planck_wn_2d(wn, temp, out=None):
     """B(wn, T) on a [nlayers][nwave] grid: temp has nlayers values, wn nwave."""
-    w, t = _inp(wn, "wn"), _inp(temp, "temp")
-    ob = _out(out, (t.n, w.n))
-    _check(api.planck_wn_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
-    return _result(ob)
+    return _grid2d(api.planck_wn_2d, wn, "wn", temp, out)
 
 
 def planck_wl(wl_um, temp):
@@ -359,18 +364,12 @@ def planck_wn_dt(wn, temp):
 
 def planck_wl_2d(wl_um, temp, out=None):
     """B_lambda(wl_um, T) on a [nlayers][nwave] grid (per micron)."""
-    w, t = _inp(wl_um, "wl_um"), _inp(temp, "temp")
-    ob = _out(out, (t.n, w.n))
-    _check(api.planck_wl_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
-    return _result(ob)
+    return _grid2d(api.planck_wl_2d, wl_um, "wl_um", temp, out)
 
 
 def planck_wn_dt_2d(wn, temp, out=None):
     """dB/dT(wn, T) on a [nlayers][nwave] grid (the dbdt of the Jacobians)."""
-    w, t = _inp(wn, "wn"), _inp(temp, "temp")
-    ob = _out(out, (t.n, w.n))
-    _check(api.planck_wn_dt_2d(w.ptr, w.n, t.ptr, t.n, ob.ptr))
-    return _result(ob)
+    return _grid2d(api.planck_wn_dt_2d, wn, "wn", temp, out)
 
 
 def disk_weights(nslice, nodes, phase, nlat=32, nlon=64, out=None):
